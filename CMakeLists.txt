@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(exsim VERSION 0.1.0 DESCRIPTION "Exploration strategies for a robot with a rotating scanner" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Options exist only when exsim is the top-level project, so embedding it stays quiet.
+if(PROJECT_IS_TOP_LEVEL)
+  option(EXSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+  option(EXSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+  option(EXSIM_BUILD_VIEWER "Build the SDL2 + Dear ImGui viewer (skipped if SDL2 is missing)" ON)
+  option(EXSIM_VALIDATE "Expensive invariant checks every tick (for tests)" OFF)
+  option(EXSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+else()
+  set(EXSIM_BUILD_TESTS OFF)
+  set(EXSIM_BUILD_BENCHMARKS OFF)
+  set(EXSIM_BUILD_VIEWER OFF)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_library(exsim_warnings INTERFACE)
+target_compile_options(exsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(EXSIM_SANITIZE)
+  target_compile_options(exsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
+  target_link_options(exsim_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(EXSIM_VALIDATE)
+  target_compile_definitions(exsim_warnings INTERFACE EXSIM_VALIDATE=1)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Where the bundled maps live; the binary also honours EXSIM_MAPS_DIR at run time.
+set(EXSIM_MAPS_DIR "${PROJECT_SOURCE_DIR}/maps")
+
+add_subdirectory(src)
+
+if(EXSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(EXSIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

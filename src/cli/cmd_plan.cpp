@@ -1,0 +1,8 @@
+#include "cli/commands.h"
+
+namespace exsim::cli {
+
+// Placeholder until this command group lands.
+void addPlanCommands(CLI::App& /*app*/) {}
+
+}  // namespace exsim::cli

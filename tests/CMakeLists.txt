@@ -1,0 +1,33 @@
+include(GoogleTest)
+
+# One test program per module folder: tests/<module>/*_test.cpp -> exsim_<module>_tests.
+set(EXSIM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+function(exsim_test_module module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(exsim_${module}_tests ${sources})
+  target_link_libraries(exsim_${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main exsim_warnings)
+  target_include_directories(exsim_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(exsim_${module}_tests PRIVATE
+    EXSIM_TEST_DATA_DIR="${EXSIM_TEST_DATA_DIR}"
+    EXSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EXSIM_BIN="$<TARGET_FILE:exsim>")
+  gtest_discover_tests(exsim_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+endfunction()
+
+exsim_test_module(grid exsim::grid)
+exsim_test_module(sensor exsim::sensor)
+exsim_test_module(mapping exsim::mapping)
+exsim_test_module(planning exsim::planning)
+exsim_test_module(robot exsim::robot)
+exsim_test_module(strategy exsim::strategy)
+exsim_test_module(sim exsim::sim)
+exsim_test_module(experiment exsim::experiment)
+exsim_test_module(render exsim::render)
+# End-to-end tests drive the real binary.
+exsim_test_module(cli exsim::core nlohmann_json::nlohmann_json)
+if(TARGET exsim_cli_tests)
+  add_dependencies(exsim_cli_tests exsim)
+endif()
