@@ -1,0 +1,96 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid/cell.h"
+#include "grid/grid.h"
+#include "grid/parameter.h"
+
+namespace exsim {
+
+/// A continuously rotating scanner. Beam k leaves at t_k = k / beamRate() at world angle
+/// robot_heading(t_k) + start_phase + k * step, and fires only while that angle, relative to
+/// the robot, lies inside the field of view.
+struct ScannerConfig {
+  /// Preset this was made from ("vz400", "lms200").
+  std::string preset = "vz400";
+  /// Time for one full 360 degree turn. [Limit: > 0] [Units: s]
+  double period_s = 5.0;
+  /// Angle between successive beams. [Limit: > 0] [Units: rad]
+  double step_rad = 3.14159265358979323846 / 180.0;
+  /// Field of view centred on the robot's heading; 2 pi = all around. [Limit: (0, 2 pi]] [Units: rad]
+  double fov_rad = 2.0 * 3.14159265358979323846;
+  /// Cells nearer than this are not marked. [Limit: >= 0] [Units: m]
+  double min_range_m = 0.0;
+  /// Beams end here if they hit nothing. [Limit: > min_range_m] [Units: m]
+  double max_range_m = 30.0;
+  /// Angle of beam 0 relative to the robot's heading. [Units: rad]
+  double start_phase_rad = 0.0;
+  /// Full-angle beam divergence; 0 = thin Bresenham beams. [Limit: >= 0] [Units: rad]
+  double divergence_rad = 0.0;
+  /// Spot diameter at the exit window (for divergent beams). [Limit: >= 0] [Units: m]
+  double exit_diameter_m = 0.0;
+
+  /// Beams per second: (2 pi / step) / period.
+  double beamRate() const;
+};
+
+/// The preset called 'name' ("vz400": the paper's RIEGL VZ-400; "lms200": a SICK LMS-200-like
+/// 180 degree scanner with ~4 cm spot at 5 m); throws InputError for an unknown name.
+ScannerConfig scannerPreset(const std::string& name);
+/// The names scannerPreset accepts.
+std::vector<std::string> scannerPresetNames();
+/// Adds "scanner.*" parameters for 'config' to 'out'.
+void describeParameters(ScannerConfig& config, ParameterList& out);
+
+/// The cells one beam touched: free cells in order from the robot, then the hit (if any).
+struct BeamTrace {
+  /// Cells that become known free, in order of distance (flat indices).
+  std::vector<std::uint32_t> free_cells;
+  /// Cells that become known occupied (one for a thin beam; a footprint for a divergent one).
+  std::vector<std::uint32_t> occupied_cells;
+  /// End point of the beam (hit point or max range). [Units: m]
+  Vec2 end;
+  /// True if the beam hit an obstacle before max range.
+  bool hit = false;
+  void clear() {
+    free_cells.clear();
+    occupied_cells.clear();
+    hit = false;
+  }
+};
+
+/// Traces one thin beam with integer Bresenham from the cell of 'origin' at world 'angle':
+/// cells before the first truth-occupied cell are free, that cell occupied, else free to
+/// max range (cells outside the grid end the beam).
+void traceBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config, BeamTrace& out);
+
+/// Traces a beam with divergence: marks every cell its widening footprint covers (the paper's
+/// "altered Bresenham"); equals traceBeam when divergence and exit diameter are 0.
+void traceDivergentBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config,
+                        BeamTrace& out);
+
+/// Keeps the beam counter and answers which beam fires when.
+class RotatingScanner {
+ public:
+  explicit RotatingScanner(const ScannerConfig& config);
+  const ScannerConfig& config() const { return config_; }
+  /// Time between beams. [Units: s]
+  double beamPeriod() const { return 1.0 / config_.beamRate(); }
+  /// Angle of beam 'k' relative to the robot's heading, wrapped to (-pi, pi].
+  double beamAngle(std::int64_t k) const;
+  /// True if beam 'k' lies inside the field of view.
+  bool fires(std::int64_t k) const;
+  /// Beams per full revolution.
+  int beamsPerRevolution() const;
+  /// Fires beam 'k' from 'pose' into 'truth'; returns false (and leaves 'out' empty) if
+  /// the beam lies outside the field of view.
+  bool fire(std::int64_t k, const TruthMap& truth, const Pose2& pose, BeamTrace& out) const;
+
+ private:
+  ScannerConfig config_;
+};
+
+}  // namespace exsim
