@@ -1,0 +1,138 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid/cell.h"
+#include "grid/parameter.h"
+#include "mapping/knowledge_map.h"
+#include "planning/dijkstra_workspace.h"
+#include "planning/grid_dijkstra.h"
+
+namespace exsim {
+
+// BFFPQ (paper section 3, Fig. 2): the closest frontier by Dijkstra over the C-space.
+//
+// Goal definition: the goal is the first cell popped by the Dijkstra from the start cell that
+// is traversable (all popped cells are) and has an 8-neighbour that is a *valid* frontier cell
+// (KnowledgeMap::isValidFrontier). A frontier cell is unknown, so the robot can never stand
+// on it; the goal is where the robot stands to look into it. That frontier cell is reported
+// too. If the start cell itself borders a valid frontier, the goal is the start (distance 0).
+
+/// Options of the closest-frontier search.
+struct FrontierSearchConfig {
+  /// How far to look for a traversable start cell when the robot's own cell is not
+  /// traversable; 0 = twice the robot radius. [Limit: >= 0] [Units: m]
+  double start_search_radius_m = 0.0;
+};
+
+/// Why a search ended.
+enum class FrontierSearchStatus {
+  /// A goal was found.
+  Found,
+  /// The reachable C-space holds no cell next to a valid frontier.
+  NoReachableFrontier,
+  /// The robot's cell lies outside the grid.
+  StartOutsideMap,
+  /// Neither the robot's cell nor any cell within the start search radius is traversable.
+  NoTraversableStart,
+};
+
+/// The name of a status ("found", "no-reachable-frontier", ...).
+std::string frontierSearchStatusName(FrontierSearchStatus status);
+
+/// The result of one closest-frontier search; the distance field stays in the workspace.
+struct FrontierSearchResult {
+  /// True if a goal was found.
+  bool found = false;
+  FrontierSearchStatus status = FrontierSearchStatus::NoReachableFrontier;
+  /// The cell holding the robot.
+  Cell robot_cell;
+  /// The cell the search started from (robot_cell unless relocated).
+  Cell start;
+  /// True if robot_cell was not traversable and the nearest traversable cell was used.
+  bool start_relocated = false;
+  /// The goal: a traversable cell with a valid frontier 8-neighbour.
+  Cell goal;
+  /// The valid frontier cell next to 'goal' that made it a goal.
+  Cell frontier;
+  /// Grid path from 'start' to 'goal', both included (the backward search of the paper).
+  std::vector<Cell> path;
+  /// Shortest-path distance start -> goal. [Units: m]
+  double distance_m = 0.0;
+  /// Cells popped with their final distance (red in the paper's Fig. 2).
+  std::size_t cells_settled = 0;
+  /// Cells still queued when the search stopped (yellow in Fig. 2).
+  std::size_t cells_queued = 0;
+  /// True if some distance exceeded the integer range (about 1.8 million cells) and was cut.
+  bool distance_overflow = false;
+};
+
+/// The search on any view (see grid_dijkstra.h) with a nearestTraversable(Cell, int) method:
+/// relocates the start if needed, runs gridDijkstra(), extracts the path.
+template <class View>
+FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_search_radius_cells,
+                                 double resolution_m, DijkstraWorkspace& ws) {
+  FrontierSearchResult r;
+  r.robot_cell = robot_cell;
+  r.start = robot_cell;
+  if (robot_cell.x < 0 || robot_cell.y < 0 || robot_cell.x >= view.width() ||
+      robot_cell.y >= view.height()) {
+    r.status = FrontierSearchStatus::StartOutsideMap;
+    return r;
+  }
+  auto index = [&](Cell c) {
+    return static_cast<std::uint32_t>(static_cast<std::size_t>(c.y) *
+                                          static_cast<std::size_t>(view.width()) +
+                                      static_cast<std::size_t>(c.x));
+  };
+  if (!view.traversable(index(robot_cell))) {
+    const Cell near = view.nearestTraversable(robot_cell, start_search_radius_cells);
+    if (near.x < 0) {
+      r.status = FrontierSearchStatus::NoTraversableStart;
+      return r;
+    }
+    r.start = near;
+    r.start_relocated = true;
+  }
+  const GridSearchOutcome o = gridDijkstra(view, index(r.start), ws);
+  r.cells_settled = o.settled;
+  r.cells_queued = o.queued;
+  r.distance_overflow = o.distance_overflow;
+  if (!o.found) {
+    r.status = FrontierSearchStatus::NoReachableFrontier;
+    return r;
+  }
+  const auto w = static_cast<std::uint32_t>(view.width());
+  r.found = true;
+  r.status = FrontierSearchStatus::Found;
+  r.goal = {static_cast<int>(o.goal % w), static_cast<int>(o.goal / w)};
+  r.frontier = {static_cast<int>(o.frontier % w), static_cast<int>(o.frontier / w)};
+  r.distance_m = o.scaled_distance / kStepCostPerCell * resolution_m;
+  r.path = extractGridPath(view, ws, o.goal);
+  return r;
+}
+
+/// Search view over a KnowledgeMap: traversable = C-space, goal = valid frontier.
+struct KnowledgeMapView {
+  const KnowledgeMap* map = nullptr;
+  int width() const { return map->geometry().width; }
+  int height() const { return map->geometry().height; }
+  bool traversable(std::size_t i) const { return map->isTraversable(i); }
+  bool goal(std::size_t i) const { return map->isValidFrontier(i); }
+  Cell nearestTraversable(Cell from, int max_radius_cells) const {
+    return map->nearestTraversable(from, max_radius_cells);
+  }
+};
+
+/// BFFPQ: the closest valid frontier from the robot at 'robot_cell' over the map's C-space.
+FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
+                                     DijkstraWorkspace& ws,
+                                     const FrontierSearchConfig& config = {});
+
+/// Adds "planning.*" parameters for 'config' to 'out'.
+void describeParameters(FrontierSearchConfig& config, ParameterList& out);
+
+}  // namespace exsim

@@ -1,0 +1,181 @@
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "grid/cell.h"
+#include "planning/dijkstra_workspace.h"
+
+namespace exsim {
+
+// A search view is any type with:
+//   int width() const; int height() const;
+//   bool traversable(std::size_t index) const;  // the robot centre may be in this cell
+//   bool goal(std::size_t index) const;         // a valid frontier cell (never traversable)
+// GridMask (planning/grid_mask.h) is the smallest one; KnowledgeMapView adapts a KnowledgeMap.
+
+/// What gridDijkstra() found.
+struct GridSearchOutcome {
+  /// True if a goal cell was popped.
+  bool found = false;
+  /// The popped cell next to a goal (flat index), valid if found.
+  std::uint32_t goal = 0;
+  /// The goal (frontier) cell that made 'goal' a goal, an 8-neighbour of it.
+  std::uint32_t frontier = 0;
+  /// Distance of 'goal' in scaled units (kStepCostPerCell per cell).
+  std::uint32_t scaled_distance = 0;
+  /// Cells popped with their final distance.
+  std::size_t settled = 0;
+  /// Cells with a tentative distance still in the queue when the search stopped.
+  std::size_t queued = 0;
+  /// True if some distance would have exceeded kMaxScaledDistance (those cells were skipped).
+  bool distance_overflow = false;
+};
+
+/// The 8 grid directions in a fixed order: E, N, W, S, NE, NW, SW, SE.
+struct GridDirection {
+  int dx, dy;
+};
+inline constexpr GridDirection kGridDirections[8] = {{1, 0}, {0, 1},  {-1, 0},  {0, -1},
+                                                     {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+/// For diagonal direction 4 + k: the indices of its two orthogonal components.
+inline constexpr int kDiagonalComponents[4][2] = {{0, 1}, {2, 1}, {2, 3}, {0, 3}};
+
+/// Dijkstra over the view's traversable cells from 'start' (which must be traversable):
+/// 8-connected, kOrthogonalStepCost / kDiagonalStepCost per step, a diagonal step only if both
+/// orthogonal neighbours are traversable (no corner cutting). A dial bucket queue keeps pops
+/// O(1). It stops at the first popped cell that has an 8-neighbour goal cell; without goals it
+/// settles the whole reachable component. The distance field stays in 'ws'.
+template <class View>
+GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWorkspace& ws) {
+  const int w = view.width();
+  const int h = view.height();
+  ws.begin(w, h);
+  GridSearchOutcome out;
+  const std::ptrdiff_t stride = w;
+  const std::ptrdiff_t offset[8] = {1,          stride,     -1,          -stride,
+                                    stride + 1, stride - 1, -stride - 1, -stride + 1};
+  ws.push(start, 0);
+  std::size_t pending = 1;  // entries in the buckets, stale ones included
+  for (std::uint64_t cur = 0; pending > 0; ++cur) {
+    std::vector<std::uint32_t>& bucket = ws.bucket(cur);
+    while (!bucket.empty()) {
+      const std::uint32_t c = bucket.back();
+      bucket.pop_back();
+      --pending;
+      // A cell is queued again when its distance improves; the older entry is stale.
+      if (ws.settled(c)) continue;
+      ws.settle(c);
+      ++out.settled;
+
+      const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
+      const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
+      bool inside[8];
+      bool trav[8];
+      std::uint32_t nb[8];
+      for (int k = 0; k < 8; ++k) {
+        inside[k] = interior || (x + kGridDirections[k].dx >= 0 && x + kGridDirections[k].dx < w &&
+                                 y + kGridDirections[k].dy >= 0 && y + kGridDirections[k].dy < h);
+        nb[k] = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+        trav[k] = inside[k] && view.traversable(nb[k]);
+      }
+      // Goal test first, so a goal cell's neighbours are not queued after it.
+      for (int k = 0; k < 8; ++k) {
+        if (inside[k] && !trav[k] && view.goal(nb[k])) {
+          out.found = true;
+          out.goal = c;
+          out.frontier = nb[k];
+          out.scaled_distance = static_cast<std::uint32_t>(cur);
+          out.queued = ws.reached() - out.settled;
+          ws.clearBuckets();
+          return out;
+        }
+      }
+      for (int k = 0; k < 8; ++k) {
+        if (!trav[k]) continue;
+        if (k >= 4 && !(trav[kDiagonalComponents[k - 4][0]] && trav[kDiagonalComponents[k - 4][1]]))
+          continue;
+        const std::uint32_t n = nb[k];
+        if (ws.settled(n)) continue;
+        const std::uint64_t nd = cur + (k < 4 ? kOrthogonalStepCost : kDiagonalStepCost);
+        if (nd > kMaxScaledDistance) {
+          out.distance_overflow = true;
+          continue;
+        }
+        if (nd < ws.scaledDistance(n)) {
+          ws.push(n, static_cast<std::uint32_t>(nd));
+          ++pending;
+        }
+      }
+    }
+  }
+  out.queued = ws.reached() - out.settled;
+  return out;
+}
+
+/// The paper's backward search: from 'goal' (settled in 'ws'), repeatedly steps to the settled
+/// 8-neighbour n minimising distance(n) + step(n, c) over legal steps (no corner cutting),
+/// ties to the smaller distance(n), then direction order, until distance 0. With exact integer
+/// costs that neighbour is a true predecessor, so the path's length equals the goal distance.
+/// Returns the cells from the source to 'goal'; empty if 'goal' is not settled.
+template <class View>
+std::vector<Cell> extractGridPath(const View& view, const DijkstraWorkspace& ws,
+                                  std::uint32_t goal) {
+  std::vector<Cell> path;
+  if (goal >= ws.size() || !ws.settled(goal)) return path;
+  const int w = ws.width();
+  const int h = ws.height();
+  std::uint32_t c = goal;
+  path.push_back({static_cast<int>(c % static_cast<std::uint32_t>(w)),
+                  static_cast<int>(c / static_cast<std::uint32_t>(w))});
+  while (ws.scaledDistance(c) > 0) {
+    const Cell cc = path.back();
+    bool ok[8];
+    std::uint32_t nb[8];
+    for (int k = 0; k < 8; ++k) {
+      const int nx = cc.x + kGridDirections[k].dx;
+      const int ny = cc.y + kGridDirections[k].dy;
+      ok[k] = nx >= 0 && ny >= 0 && nx < w && ny < h;
+      nb[k] = ok[k] ? static_cast<std::uint32_t>(ny * w + nx) : 0;
+      ok[k] = ok[k] && view.traversable(nb[k]);
+    }
+    int best = -1;
+    std::uint64_t best_total = 0;
+    std::uint32_t best_d = 0;
+    for (int k = 0; k < 8; ++k) {
+      if (!ok[k] || !ws.settled(nb[k])) continue;
+      if (k >= 4 && !(ok[kDiagonalComponents[k - 4][0]] && ok[kDiagonalComponents[k - 4][1]]))
+        continue;
+      const std::uint32_t d = ws.scaledDistance(nb[k]);
+      const std::uint64_t total =
+          std::uint64_t{d} + (k < 4 ? kOrthogonalStepCost : kDiagonalStepCost);
+      if (best < 0 || total < best_total || (total == best_total && d < best_d)) {
+        best = k;
+        best_total = total;
+        best_d = d;
+      }
+    }
+    // Every settled cell but the source has a settled predecessor with a smaller distance.
+    if (best < 0 || best_d >= ws.scaledDistance(c)) break;
+    c = nb[best];
+    path.push_back({cc.x + kGridDirections[best].dx, cc.y + kGridDirections[best].dy});
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+/// Length of a grid path: 1 per orthogonal and sqrt(2) per diagonal step (exact, unscaled).
+/// [Units: cells]
+inline double gridPathLengthCells(const std::vector<Cell>& path) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool diagonal = path[i].x != path[i - 1].x && path[i].y != path[i - 1].y;
+    len += diagonal ? 1.4142135623730951 : 1.0;
+  }
+  return len;
+}
+
+}  // namespace exsim

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "planning/grid_mask.h"
+
+namespace exsim {
+
+/// Output of the reference Dijkstra.
+struct ReferenceDijkstraResult {
+  /// Distance per cell in cells (exact sqrt(2) diagonals); +infinity if unreached.
+  std::vector<double> distance_cells;
+  /// Cells popped with their final distance.
+  std::size_t settled = 0;
+};
+
+/// A plain textbook Dijkstra over the mask's traversable cells with std::priority_queue<double>
+/// and lazy deletion: same moves as gridDijkstra() (8-connected, no corner cutting) but exact
+/// floating-point costs and always the whole component. For tests and as the benchmark baseline.
+ReferenceDijkstraResult referenceDijkstra(const GridMask& mask, Cell start);
+
+}  // namespace exsim

@@ -1,0 +1,308 @@
+#include "planning/grid_dijkstra.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "planning/frontier_search.h"
+#include "planning/grid_mask.h"
+#include "planning/reference_dijkstra.h"
+
+namespace exsim {
+namespace {
+
+constexpr std::uint32_t O = kOrthogonalStepCost;
+constexpr std::uint32_t D = kDiagonalStepCost;
+const double kSqrt2 = std::sqrt(2.0);
+
+std::uint32_t at(const GridMask& m, int x, int y) {
+  return static_cast<std::uint32_t>(m.index({x, y}));
+}
+
+// Every step is to an 8-neighbour, every cell traversable, diagonals never cut a corner.
+void expectValidPath(const GridMask& m, const std::vector<Cell>& path) {
+  for (const Cell& c : path) {
+    ASSERT_TRUE(m.contains(c));
+    EXPECT_TRUE(m.traversable(m.index(c))) << c.x << "," << c.y;
+  }
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
+    ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0));
+    if (dx != 0 && dy != 0) {
+      EXPECT_TRUE(m.traversable(m.index({path[i - 1].x + dx, path[i - 1].y})));
+      EXPECT_TRUE(m.traversable(m.index({path[i - 1].x, path[i - 1].y + dy})));
+    }
+  }
+}
+
+TEST(GridDijkstra, StraightCorridorStopsAtCellBesideFrontier) {
+  GridMask m(6, 1);
+  m.setGoal({5, 0});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 0, 0), ws);
+  ASSERT_TRUE(o.found);
+  EXPECT_EQ(o.goal, at(m, 4, 0));
+  EXPECT_EQ(o.frontier, at(m, 5, 0));
+  EXPECT_EQ(o.scaled_distance, 4 * O);
+  // Cells 0..4 were popped; the goal's neighbours are not queued after the goal test.
+  EXPECT_EQ(o.settled, 5u);
+  EXPECT_EQ(o.queued, 0u);
+  const std::vector<Cell> path = extractGridPath(m, ws, o.goal);
+  EXPECT_EQ(path, (std::vector<Cell>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
+}
+
+TEST(GridDijkstra, OpenGridDistancesAreOctileAndExact) {
+  GridMask m(7, 5);
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 3, 2), ws);
+  EXPECT_FALSE(o.found);
+  EXPECT_EQ(o.settled, 35u);
+  EXPECT_EQ(o.queued, 0u);
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) {
+      const int a = std::abs(x - 3), b = std::abs(y - 2);
+      const std::uint32_t expected =
+          static_cast<std::uint32_t>(std::max(a, b) - std::min(a, b)) * O +
+          static_cast<std::uint32_t>(std::min(a, b)) * D;
+      EXPECT_EQ(ws.scaledDistance(at(m, x, y)), expected) << x << "," << y;
+      EXPECT_EQ(ws.mark(at(m, x, y)), SearchMark::Settled);
+    }
+  }
+  EXPECT_NEAR(ws.distanceCells(at(m, 0, 0)), 1.0 + 2.0 * kSqrt2, 1e-6);
+}
+
+TEST(GridDijkstra, LCorridorDistanceAndPath) {
+  // Row 0 from x=0..4, then column x=4 up to y=4; a frontier above the top.
+  GridMask m(5, 6, false);
+  for (int x = 0; x <= 4; ++x) m.setTraversable({x, 0}, true);
+  for (int y = 0; y <= 4; ++y) m.setTraversable({4, y}, true);
+  m.setGoal({4, 5});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 0, 0), ws);
+  ASSERT_TRUE(o.found);
+  // (3,4) is blocked, so the goal is the column top; no diagonal is legal in a 1-wide L.
+  EXPECT_EQ(o.goal, at(m, 4, 4));
+  EXPECT_EQ(o.scaled_distance, 8 * O);
+  EXPECT_EQ(o.settled, 9u);
+  const std::vector<Cell> path = extractGridPath(m, ws, o.goal);
+  EXPECT_EQ(path, (std::vector<Cell>{
+                      {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {4, 2}, {4, 3}, {4, 4}}));
+}
+
+TEST(GridDijkstra, NoCornerCutting) {
+  GridMask m(2, 2);
+  DijkstraWorkspace ws;
+  gridDijkstra(m, at(m, 0, 0), ws);
+  EXPECT_EQ(ws.scaledDistance(at(m, 1, 1)), D);
+  // One blocked orthogonal neighbour forbids the diagonal: the way round costs 2.
+  m.setTraversable({1, 0}, false);
+  gridDijkstra(m, at(m, 0, 0), ws);
+  EXPECT_EQ(ws.scaledDistance(at(m, 1, 1)), 2 * O);
+  EXPECT_EQ(ws.mark(at(m, 1, 0)), SearchMark::Untouched);
+  // Both blocked: unreachable although diagonally adjacent.
+  m.setTraversable({0, 1}, false);
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 0, 0), ws);
+  EXPECT_EQ(o.settled, 1u);
+  EXPECT_EQ(ws.scaledDistance(at(m, 1, 1)), kUnreachedDistance);
+  EXPECT_EQ(ws.mark(at(m, 1, 1)), SearchMark::Untouched);
+}
+
+TEST(GridDijkstra, WallWithGap) {
+  // 9 x 7, wall at x = 4 except a gap at y = 5; frontier cell (8,1) on the far side.
+  GridMask m(9, 7);
+  for (int y = 0; y < 7; ++y)
+    if (y != 5) m.setTraversable({4, y}, false);
+  m.setGoal({8, 1});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 1, 1), ws);
+  ASSERT_TRUE(o.found);
+  // By hand: (1,1)->(3,5) = 2 diag + 2 orth; (3,5)->(4,5)->(5,5) = 2 orth (no diagonal into or
+  // out of the gap: it would cut the wall); (5,5)->(7,2) = 2 diag + 1 orth. (7,2) is the
+  // nearest 8-neighbour of the frontier from (5,5) ((8,2) is 3 diagonals, (7,1) 2 diag + 2).
+  EXPECT_EQ(o.goal, at(m, 7, 2));
+  EXPECT_EQ(o.frontier, at(m, 8, 1));
+  EXPECT_EQ(o.scaled_distance, 4 * D + 5 * O);
+  const std::vector<Cell> path = extractGridPath(m, ws, o.goal);
+  expectValidPath(m, path);
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.front(), (Cell{1, 1}));
+  EXPECT_EQ(path.back(), (Cell{7, 2}));
+  EXPECT_NE(std::find(path.begin(), path.end(), Cell{4, 5}), path.end());
+  EXPECT_NEAR(gridPathLengthCells(path), 4 * kSqrt2 + 5, 1e-9);
+}
+
+TEST(GridDijkstra, UnreachableFrontierSettlesOnlyTheStartSide) {
+  GridMask m(8, 5);
+  for (int y = 0; y < 5; ++y) m.setTraversable({3, y}, false);
+  m.setGoal({6, 2});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 0, 0), ws);
+  EXPECT_FALSE(o.found);
+  EXPECT_EQ(o.settled, 3u * 5u);  // columns 0..2
+  EXPECT_EQ(o.queued, 0u);
+  EXPECT_EQ(ws.mark(at(m, 5, 2)), SearchMark::Untouched);
+}
+
+TEST(GridDijkstra, StartBesideFrontierIsTheGoal) {
+  GridMask m(3, 3);
+  m.setGoal({2, 2});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 1, 1), ws);
+  ASSERT_TRUE(o.found);
+  EXPECT_EQ(o.goal, at(m, 1, 1));
+  EXPECT_EQ(o.scaled_distance, 0u);
+  EXPECT_EQ(o.settled, 1u);
+  EXPECT_EQ(o.queued, 0u);
+  EXPECT_EQ(extractGridPath(m, ws, o.goal), (std::vector<Cell>{{1, 1}}));
+}
+
+TEST(GridDijkstra, QueuedCellsAreTheOpenRing) {
+  // Open 9x9 grid, frontier far away in a corner: when the goal pops, the settled cells are
+  // exactly those with distance below the goal's (ties are popped in an unspecified order).
+  GridMask m(9, 9);
+  m.setGoal({8, 8});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(m, at(m, 0, 0), ws);
+  ASSERT_TRUE(o.found);
+  EXPECT_EQ(o.scaled_distance, 7 * D);  // (7,7), the diagonal to the corner
+  std::size_t settled = 0, queued = 0;
+  for (std::uint32_t i = 0; i < m.traversable_cells.size(); ++i) {
+    if (ws.mark(i) == SearchMark::Settled) {
+      ++settled;
+      EXPECT_LE(ws.scaledDistance(i), o.scaled_distance);
+    } else if (ws.mark(i) == SearchMark::Queued) {
+      ++queued;
+      EXPECT_GE(ws.scaledDistance(i), o.scaled_distance);
+    } else {
+      EXPECT_EQ(ws.scaledDistance(i), kUnreachedDistance);
+    }
+  }
+  EXPECT_EQ(settled, o.settled);
+  EXPECT_EQ(queued, o.queued);
+  EXPECT_GT(queued, 0u);
+}
+
+TEST(GridDijkstra, WorkspaceReuseForgetsThePreviousSearch) {
+  GridMask a(6, 4);
+  GridMask b(6, 4);
+  for (int y = 0; y < 4; ++y) b.setTraversable({2, y}, false);
+  DijkstraWorkspace ws;
+  gridDijkstra(a, at(a, 0, 0), ws);
+  EXPECT_EQ(ws.mark(at(a, 5, 3)), SearchMark::Settled);
+  const GridSearchOutcome o = gridDijkstra(b, at(b, 0, 0), ws);
+  EXPECT_EQ(o.settled, 8u);
+  EXPECT_EQ(ws.mark(at(b, 5, 3)), SearchMark::Untouched);
+  EXPECT_EQ(ws.scaledDistance(at(b, 5, 3)), kUnreachedDistance);
+  EXPECT_EQ(ws.scaledDistance(at(b, 1, 3)), 2 * O + D);
+  // A different size reallocates and still works.
+  GridMask c(3, 3);
+  gridDijkstra(c, at(c, 0, 0), ws);
+  EXPECT_EQ(ws.size(), 9u);
+  EXPECT_EQ(ws.scaledDistance(at(c, 2, 2)), 2 * D);
+}
+
+TEST(ClosestGoal, RelocatesANonTraversableStart) {
+  GridMask m(7, 7);
+  // The robot's cell and its 4-neighbours blocked; the four diagonals tie as nearest and
+  // (2,2) has the smallest index.
+  for (Cell c : {Cell{3, 3}, Cell{2, 3}, Cell{4, 3}, Cell{3, 2}, Cell{3, 4}})
+    m.setTraversable(c, false);
+  m.setGoal({0, 0});
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestGoal(m, {3, 3}, 2, 0.1, ws);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.start_relocated);
+  EXPECT_EQ(r.robot_cell, (Cell{3, 3}));
+  EXPECT_EQ(r.start, (Cell{2, 2}));
+  EXPECT_EQ(r.path.front(), (Cell{2, 2}));
+  // From (2,2) the frontier's neighbour (1,1) is one diagonal away.
+  EXPECT_EQ(r.goal, (Cell{1, 1}));
+  EXPECT_EQ(r.frontier, (Cell{0, 0}));
+  EXPECT_NEAR(r.distance_m, kSqrt2 * 0.1, 1e-7);
+}
+
+TEST(ClosestGoal, ReportsWhyNothingWasFound) {
+  GridMask m(5, 5);
+  DijkstraWorkspace ws;
+  EXPECT_EQ(closestGoal(m, {-1, 2}, 2, 0.1, ws).status, FrontierSearchStatus::StartOutsideMap);
+  EXPECT_EQ(closestGoal(m, {2, 5}, 2, 0.1, ws).status, FrontierSearchStatus::StartOutsideMap);
+  const FrontierSearchResult none = closestGoal(m, {2, 2}, 2, 0.1, ws);
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.status, FrontierSearchStatus::NoReachableFrontier);
+  EXPECT_EQ(none.cells_settled, 25u);
+  GridMask blocked(5, 5, false);
+  EXPECT_EQ(closestGoal(blocked, {2, 2}, 2, 0.1, ws).status,
+            FrontierSearchStatus::NoTraversableStart);
+}
+
+// Random grids: the bucket-queue search agrees with the floating-point reference.
+TEST(GridDijkstraProperty, MatchesReferenceOnRandomGrids) {
+  std::mt19937_64 rng(20240611);
+  DijkstraWorkspace ws;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 10 + static_cast<int>(rng() % 40);
+    const int h = 10 + static_cast<int>(rng() % 30);
+    const unsigned density = 10 + static_cast<unsigned>(rng() % 35);  // percent blocked
+    GridMask m(w, h);
+    for (auto& t : m.traversable_cells) t = (rng() % 100) < density ? 0 : 1;
+    const Cell start{static_cast<int>(rng() % static_cast<unsigned>(w)),
+                     static_cast<int>(rng() % static_cast<unsigned>(h))};
+    m.setTraversable(start, true);
+    const ReferenceDijkstraResult ref = referenceDijkstra(m, start);
+
+    // Full search (no goals): same reachable set, same distances within the scaling error.
+    const GridSearchOutcome full = gridDijkstra(m, at(m, start.x, start.y), ws);
+    EXPECT_EQ(full.settled, ref.settled);
+    for (std::uint32_t i = 0; i < ref.distance_cells.size(); ++i) {
+      const double r = ref.distance_cells[i];
+      if (std::isinf(r)) {
+        EXPECT_EQ(ws.mark(i), SearchMark::Untouched);
+      } else {
+        ASSERT_TRUE(ws.settled(i));
+        EXPECT_NEAR(ws.distanceCells(i), r, 1e-7 * r + 1e-9) << "trial " << trial << " cell " << i;
+      }
+    }
+
+    // With a few frontier cells among the blocked ones: the goal is a closest one.
+    for (std::size_t i = 0; i < m.goal_cells.size(); ++i)
+      if (!m.traversable_cells[i] && rng() % 20 == 0) m.goal_cells[i] = 1;
+    double best = std::numeric_limits<double>::infinity();
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const double r = ref.distance_cells[m.index({x, y})];
+        if (std::isinf(r)) continue;
+        for (const GridDirection& d : kGridDirections) {
+          const Cell n{x + d.dx, y + d.dy};
+          if (m.contains(n) && m.goal(m.index(n))) best = std::min(best, r);
+        }
+      }
+    }
+    const FrontierSearchResult res = closestGoal(m, start, 0, 1.0, ws);
+    ASSERT_EQ(res.found, !std::isinf(best)) << "trial " << trial;
+    if (!res.found) continue;
+    EXPECT_NEAR(res.distance_m, best, 1e-7 * best + 1e-9);
+    EXPECT_NEAR(ref.distance_cells[m.index(res.goal)], best, 1e-7 * best + 1e-9);
+    const int fx = std::abs(res.frontier.x - res.goal.x),
+              fy = std::abs(res.frontier.y - res.goal.y);
+    EXPECT_TRUE(fx <= 1 && fy <= 1 && m.goal(m.index(res.frontier)));
+    expectValidPath(m, res.path);
+    EXPECT_EQ(res.path.front(), start);
+    EXPECT_EQ(res.path.back(), res.goal);
+    EXPECT_NEAR(gridPathLengthCells(res.path), res.distance_m, 1e-6 * best + 1e-9);
+    // Settled cells never lie beyond the goal; queued ones never before it.
+    for (std::uint32_t i = 0; i < m.traversable_cells.size(); ++i) {
+      if (ws.mark(i) == SearchMark::Settled) {
+        EXPECT_LE(ws.distanceCells(i), res.distance_m + 1e-9);
+      } else if (ws.mark(i) == SearchMark::Queued) {
+        EXPECT_GE(ws.distanceCells(i), res.distance_m - 1e-9);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace exsim
