@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,19 @@ struct MappingConfig {
 /// Adds "mapping.*" / "frontier.*" parameters to 'out' (robot radius is set by the robot's).
 void describeParameters(FrontierConfig& config, ParameterList& out);
 
+/// What KnowledgeMap::scanBeam did.
+struct BeamResult {
+  /// Cells that changed state.
+  std::size_t changed = 0;
+  /// Cells the beam visited (known or not).
+  std::size_t visited = 0;
+  /// End point: hit cell centre, max-range point, or the last cell before the grid border. [Units:
+  /// m]
+  Vec2 end;
+  /// True if the beam hit an obstacle.
+  bool hit = false;
+};
+
 /// The knowledge map: unknown/free/occupied per cell, written only by the scanner, with the
 /// frontier set and the robot's C-space kept up to date incrementally with every change.
 /// Cells only ever go Unknown -> Free or Unknown -> Occupied (the truth is static).
@@ -36,32 +50,49 @@ class KnowledgeMap {
  public:
   KnowledgeMap(const GridGeometry& geometry, const MappingConfig& config);
 
-  const GridGeometry& geometry() const;
-  const MappingConfig& config() const;
-  const Grid<CellState>& states() const;
-  CellState state(std::size_t index) const;
+  const GridGeometry& geometry() const { return geometry_; }
+  const MappingConfig& config() const { return config_; }
+  const Grid<CellState>& states() const { return states_; }
+  CellState state(std::size_t index) const { return states_[index]; }
 
   /// Applies a traced beam; returns the number of cells that changed.
   std::size_t applyBeam(const BeamTrace& beam);
+  /// Traces and applies one beam in a single pass (the fast path; same result as
+  /// traceBeam/traceDivergentBeam followed by applyBeam).
+  BeamResult scanBeam(const TruthMap& truth, Vec2 origin, double angle,
+                      const ScannerConfig& config);
   /// Marks one cell; returns true if it changed (a known cell never changes).
   bool markFree(std::size_t index);
   bool markOccupied(std::size_t index);
 
   /// Unknown cell with a 4-neighbour known free cell.
-  bool isFrontier(std::size_t index) const;
+  bool isFrontier(std::size_t index) const { return frontier_pos_[index] != kNoPos; }
   /// Current frontier cells (flat indices), unordered.
-  const std::vector<std::uint32_t>& frontierCells() const;
+  const std::vector<std::uint32_t>& frontierCells() const { return frontier_; }
   /// Known free and no known occupied cell within robot_radius_m (centre distance).
-  bool isTraversable(std::size_t index) const;
-  /// Number of known occupied cells within the robot radius of 'index'.
-  int obstaclesWithinRadius(std::size_t index) const;
+  bool isTraversable(std::size_t index) const {
+    return states_[index] == CellState::Free && near_obstacles_[index] == 0;
+  }
+  /// Number of known occupied cells within the robot radius of 'index' (saturates at 65535).
+  int obstaclesWithinRadius(std::size_t index) const { return near_obstacles_[index]; }
+  /// Robot disc in cells: cell (x+dx, y+dy) is within the radius iff dx*dx + dy*dy <= this,
+  /// where this = floor((robot_radius_m / resolution)^2 + 1e-9).
+  int radiusSquaredCells() const { return radius2_cells_; }
   /// A frontier cell that passes the FrontierConfig rule.
   bool isValidFrontier(std::size_t index) const;
+  /// Side of the unknown blocks of the valid-frontier rule; 0 when the block test is off. [Units:
+  /// cells]
+  int blockSideCells() const { return block_; }
+  /// Unknown cells in block (bx, by) (cells outside the grid count as known).
+  int unknownInBlock(int bx, int by) const;
+  /// Number of blocks along x and y.
+  int blocksX() const { return blocks_x_; }
+  int blocksY() const { return blocks_y_; }
 
-  std::size_t freeCount() const;
-  std::size_t occupiedCount() const;
+  std::size_t freeCount() const { return free_count_; }
+  std::size_t occupiedCount() const { return occupied_count_; }
   /// Incremented whenever a traversable cell stops being traversable (paths must be rechecked).
-  std::uint64_t blockedVersion() const;
+  std::uint64_t blockedVersion() const { return blocked_version_; }
 
   /// The traversable cell nearest to 'from' (by centre distance, ties by index) within
   /// 'max_radius_cells', or {-1,-1}.
@@ -70,11 +101,45 @@ class KnowledgeMap {
   /// From-scratch recomputations, for tests and validation builds.
   std::vector<std::uint32_t> recomputeFrontiers() const;
   bool recomputeTraversable(std::size_t index) const;
+  /// Unknown cells of block (bx, by), counted from scratch.
+  int recountUnknownInBlock(int bx, int by) const;
 
  private:
-  // Layout is the implementation's choice (flat arrays for the hot paths).
+  static constexpr std::uint32_t kNoPos = 0xFFFFFFFFu;
+  // One span of the robot disc: cells dx in [-half, half] on row dy.
+  struct Span {
+    int dy;
+    int half;
+  };
+
+  void setFree(std::size_t i, int x, int y);
+  void setOccupied(std::size_t i, int x, int y);
+  void addFrontier(std::uint32_t i);
+  void removeFrontier(std::uint32_t i);
+  void stampObstacle(int x, int y);
+  bool blockTest(int x, int y) const;
+
   GridGeometry geometry_;
   MappingConfig config_;
+  Grid<CellState> states_;
+  // Position of each frontier cell in frontier_, kNoPos otherwise.
+  std::vector<std::uint32_t> frontier_pos_;
+  std::vector<std::uint32_t> frontier_;
+  // Known occupied cells within the robot disc of each cell (saturating).
+  std::vector<std::uint16_t> near_obstacles_;
+  std::vector<Span> disc_;
+  int radius2_cells_ = 0;
+  // Unknown-cell counts per block_ x block_ block, row-major, and cell -> block lookups.
+  int block_ = 0;
+  int blocks_x_ = 0;
+  int blocks_y_ = 0;
+  std::vector<std::uint32_t> block_unknown_;
+  std::vector<std::uint32_t> block_of_x_;
+  std::vector<std::uint32_t> block_row_of_y_;
+  std::size_t free_count_ = 0;
+  std::size_t occupied_count_ = 0;
+  std::uint64_t blocked_version_ = 0;
+  BeamTrace scratch_;
 };
 
 }  // namespace exsim

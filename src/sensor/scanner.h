@@ -20,7 +20,8 @@ struct ScannerConfig {
   double period_s = 5.0;
   /// Angle between successive beams. [Limit: > 0] [Units: rad]
   double step_rad = 3.14159265358979323846 / 180.0;
-  /// Field of view centred on the robot's heading; 2 pi = all around. [Limit: (0, 2 pi]] [Units: rad]
+  /// Field of view centred on the robot's heading; 2 pi = all around. [Limit: (0, 2 pi]] [Units:
+  /// rad]
   double fov_rad = 2.0 * 3.14159265358979323846;
   /// Cells nearer than this are not marked. [Limit: >= 0] [Units: m]
   double min_range_m = 0.0;
@@ -42,8 +43,11 @@ struct ScannerConfig {
 ScannerConfig scannerPreset(const std::string& name);
 /// The names scannerPreset accepts.
 std::vector<std::string> scannerPresetNames();
-/// Adds "scanner.*" parameters for 'config' to 'out'.
+/// Adds "scanner.*" parameters for 'config' to 'out'. Angles are set in radians
+/// (scanner.step_rad, scanner.fov_rad, scanner.start_phase_rad), like the fields they set.
 void describeParameters(ScannerConfig& config, ParameterList& out);
+/// Throws InputError naming the "scanner.*" key if 'config' breaks a documented limit.
+void validateScannerConfig(const ScannerConfig& config);
 
 /// The cells one beam touched: free cells in order from the robot, then the hit (if any).
 struct BeamTrace {
@@ -65,20 +69,24 @@ struct BeamTrace {
 /// Traces one thin beam with integer Bresenham from the cell of 'origin' at world 'angle':
 /// cells before the first truth-occupied cell are free, that cell occupied, else free to
 /// max range (cells outside the grid end the beam).
-void traceBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config, BeamTrace& out);
+void traceBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config,
+               BeamTrace& out);
 
 /// Traces a beam with divergence: marks every cell its widening footprint covers (the paper's
 /// "altered Bresenham"); equals traceBeam when divergence and exit diameter are 0.
-void traceDivergentBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config,
-                        BeamTrace& out);
+void traceDivergentBeam(const TruthMap& truth, Vec2 origin, double angle,
+                        const ScannerConfig& config, BeamTrace& out);
 
 /// Keeps the beam counter and answers which beam fires when.
 class RotatingScanner {
  public:
+  /// Throws InputError (via validateScannerConfig) for a config outside its limits.
   explicit RotatingScanner(const ScannerConfig& config);
   const ScannerConfig& config() const { return config_; }
   /// Time between beams. [Units: s]
   double beamPeriod() const { return 1.0 / config_.beamRate(); }
+  /// Time at which beam 'k' leaves: k / beamRate(). [Units: s]
+  double beamTime(std::int64_t k) const;
   /// Angle of beam 'k' relative to the robot's heading, wrapped to (-pi, pi].
   double beamAngle(std::int64_t k) const;
   /// True if beam 'k' lies inside the field of view.

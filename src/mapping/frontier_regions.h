@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mapping/knowledge_map.h"
+
+namespace exsim {
+
+/// An 8-connected group of valid frontier cells.
+struct FrontierRegion {
+  /// Flat indices, ascending.
+  std::vector<std::uint32_t> cells;
+  /// Mean of the cell centres. [Units: m]
+  double centroid_x = 0.0;
+  double centroid_y = 0.0;
+};
+
+/// The 8-connected components of the valid frontier cells, ordered by their smallest index.
+std::vector<FrontierRegion> validFrontierRegions(const KnowledgeMap& map);
+
+/// The valid frontier cells, ascending.
+std::vector<std::uint32_t> validFrontierCells(const KnowledgeMap& map);
+
+}  // namespace exsim

@@ -1,0 +1,332 @@
+#include "mapping/knowledge_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "grid/error.h"
+#include "sensor/beam_walk.h"
+
+namespace exsim {
+
+namespace {
+
+// Largest h >= 0 with h*h <= v (v >= 0), exact for ints.
+int isqrtFloor(long long v) {
+  long long h = static_cast<long long>(std::sqrt(static_cast<double>(v)));
+  while (h * h > v) --h;
+  while ((h + 1) * (h + 1) <= v) ++h;
+  return static_cast<int>(h);
+}
+
+}  // namespace
+
+void describeParameters(FrontierConfig& c, ParameterList& out) {
+  out.push_back({"frontier.require_passable", &c.require_passable,
+                 "a valid frontier cell has no known obstacle within the robot radius"});
+  out.push_back({"frontier.min_unknown_block_m", &c.min_unknown_block_m,
+                 "side of the all-unknown block a valid frontier must border [m]; 0 = off", 0.0,
+                 100.0});
+}
+
+KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& config)
+    : geometry_(geometry), config_(config) {
+  if (geometry.width <= 0 || geometry.height <= 0 || !(geometry.resolution > 0.0)) {
+    throw InputError("knowledge map: expected a grid with width, height and resolution > 0");
+  }
+  // Flat indices are stored as uint32 (and kNoPos is reserved).
+  if (geometry.size() >= std::size_t{0xFFFFFFFFu}) {
+    throw InputError("knowledge map: grid of " + std::to_string(geometry.size()) +
+                     " cells is too large (at most 4294967294)");
+  }
+  if (!(config.robot_radius_m > 0.0) || !std::isfinite(config.robot_radius_m)) {
+    throw InputError("robot.radius_m: expected a value > 0");
+  }
+  if (!(config.frontier.min_unknown_block_m >= 0.0)) {
+    throw InputError("frontier.min_unknown_block_m: expected a value >= 0");
+  }
+  const std::size_t n = geometry.size();
+  states_ = Grid<CellState>(geometry, CellState::Unknown);
+  frontier_pos_.assign(n, kNoPos);
+  near_obstacles_.assign(n, 0);
+
+  const double rc = config.robot_radius_m / geometry.resolution;
+  radius2_cells_ = static_cast<int>(std::floor(rc * rc + 1e-9));
+  const int rmax = isqrtFloor(radius2_cells_);
+  for (int dy = -rmax; dy <= rmax; ++dy) {
+    disc_.push_back({dy, isqrtFloor(static_cast<long long>(radius2_cells_) - dy * dy)});
+  }
+
+  if (config.frontier.min_unknown_block_m > 0.0) {
+    block_ = std::max(1, static_cast<int>(std::lround(config.frontier.min_unknown_block_m /
+                                                      geometry.resolution)));
+    blocks_x_ = (geometry.width + block_ - 1) / block_;
+    blocks_y_ = (geometry.height + block_ - 1) / block_;
+    block_unknown_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0);
+    // Cells outside the grid count as known, so a block cut by the border is never full.
+    for (int by = 0; by < blocks_y_; ++by) {
+      const int h = std::min(block_, geometry.height - by * block_);
+      for (int bx = 0; bx < blocks_x_; ++bx) {
+        const int w = std::min(block_, geometry.width - bx * block_);
+        block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx] =
+            static_cast<std::uint32_t>(w * h);
+      }
+    }
+    block_of_x_.resize(geometry.width);
+    for (int x = 0; x < geometry.width; ++x)
+      block_of_x_[x] = static_cast<std::uint32_t>(x / block_);
+    block_row_of_y_.resize(geometry.height);
+    for (int y = 0; y < geometry.height; ++y)
+      block_row_of_y_[y] = static_cast<std::uint32_t>(y / block_);
+  }
+}
+
+void KnowledgeMap::addFrontier(std::uint32_t i) {
+  frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
+  frontier_.push_back(i);
+}
+
+void KnowledgeMap::removeFrontier(std::uint32_t i) {
+  // Swap with the last entry: O(1), and the vector stays dense.
+  const std::uint32_t p = frontier_pos_[i];
+  const std::uint32_t last = frontier_.back();
+  frontier_[p] = last;
+  frontier_pos_[last] = p;
+  frontier_.pop_back();
+  frontier_pos_[i] = kNoPos;
+}
+
+inline void KnowledgeMap::setFree(std::size_t i, int x, int y) {
+  CellState* s = states_.data().data();
+  s[i] = CellState::Free;
+  ++free_count_;
+  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
+  if (block_ > 0) --block_unknown_[block_row_of_y_[y] * blocks_x_ + block_of_x_[x]];
+  // A new free cell makes its unknown 4-neighbours frontier cells; nothing else changes.
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  auto touch = [&](std::size_t j) {
+    if (s[j] == CellState::Unknown && frontier_pos_[j] == kNoPos) {
+      addFrontier(static_cast<std::uint32_t>(j));
+    }
+  };
+  if (x > 0) touch(i - 1);
+  if (x + 1 < geometry_.width) touch(i + 1);
+  if (y > 0) touch(i - w);
+  if (y + 1 < geometry_.height) touch(i + w);
+}
+
+inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
+  states_[i] = CellState::Occupied;
+  ++occupied_count_;
+  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
+  if (block_ > 0) --block_unknown_[block_row_of_y_[y] * blocks_x_ + block_of_x_[x]];
+  stampObstacle(x, y);
+}
+
+void KnowledgeMap::stampObstacle(int x, int y) {
+  // Exact C-space: every cell within the disc gets one more nearby obstacle. Work ~ r^2 per
+  // newly seen obstacle, and obstacles are never removed, so a counter is enough.
+  const int w = geometry_.width;
+  const int h = geometry_.height;
+  const CellState* s = states_.data().data();
+  std::uint16_t* c = near_obstacles_.data();
+  bool blocked = false;
+  for (const Span& sp : disc_) {
+    const int yy = y + sp.dy;
+    if (yy < 0 || yy >= h) continue;
+    const int x0 = std::max(0, x - sp.half);
+    const int x1 = std::min(w - 1, x + sp.half);
+    const std::size_t base = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    for (int xx = x0; xx <= x1; ++xx) {
+      const std::size_t j = base + static_cast<std::size_t>(xx);
+      const std::uint16_t v = c[j];
+      blocked |= (v == 0) & (s[j] == CellState::Free);
+      c[j] = static_cast<std::uint16_t>(v + (v != 0xFFFF));
+    }
+  }
+  if (blocked) ++blocked_version_;
+}
+
+bool KnowledgeMap::markFree(std::size_t index) {
+  if (states_[index] != CellState::Unknown) return false;
+  const Cell c = geometry_.cellAt(index);
+  setFree(index, c.x, c.y);
+  return true;
+}
+
+bool KnowledgeMap::markOccupied(std::size_t index) {
+  if (states_[index] != CellState::Unknown) return false;
+  const Cell c = geometry_.cellAt(index);
+  setOccupied(index, c.x, c.y);
+  return true;
+}
+
+std::size_t KnowledgeMap::applyBeam(const BeamTrace& beam) {
+  std::size_t changed = 0;
+  for (std::uint32_t i : beam.free_cells) changed += markFree(i) ? 1 : 0;
+  for (std::uint32_t i : beam.occupied_cells) changed += markOccupied(i) ? 1 : 0;
+  return changed;
+}
+
+BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double angle,
+                                  const ScannerConfig& config) {
+  BeamResult res;
+  res.end = origin;
+  if (config.divergence_rad > 0.0 || config.exit_diameter_m > 0.0) {
+    traceDivergentBeam(truth, origin, angle, config, scratch_);
+    res.visited = scratch_.free_cells.size() + scratch_.occupied_cells.size();
+    res.changed = applyBeam(scratch_);
+    res.end = scratch_.end;
+    res.hit = scratch_.hit;
+    return res;
+  }
+  const GridGeometry& g = geometry_;
+  const Cell a = g.toCell(origin);
+  if (!g.contains(a)) return res;
+  const Cell b = beamEndCell(g, origin, angle, config.max_range_m);
+  // Same min-range rule as traceBeam: centre nearer than min range -> not marked.
+  const double min2 = config.min_range_m * config.min_range_m;
+  const int near = config.min_range_m > 0.0
+                       ? static_cast<int>(std::ceil(config.min_range_m / g.resolution + 0.5)) + 1
+                       : 0;
+  auto tooNear = [&](int x, int y) {
+    const double cx = g.origin_x + (x + 0.5) * g.resolution - origin.x;
+    const double cy = g.origin_y + (y + 0.5) * g.resolution - origin.y;
+    return cx * cx + cy * cy < min2;
+  };
+  const CellState* t = truth.data().data();
+  const CellState* s = states_.data().data();
+  std::size_t changed = 0;
+  const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
+    // Already-known cells cost one byte compare: the steady-state case.
+    if (t[i] == CellState::Occupied) {
+      if (s[i] == CellState::Unknown && !(step < near && tooNear(x, y))) {
+        setOccupied(i, x, y);
+        ++changed;
+      }
+      return false;
+    }
+    if (s[i] == CellState::Unknown && !(step < near && tooNear(x, y))) {
+      setFree(i, x, y);
+      ++changed;
+    }
+    return true;
+  });
+  res.changed = changed;
+  res.visited = static_cast<std::size_t>(r.steps);
+  if (r.end == WalkEnd::Stopped) {
+    res.hit = true;
+    res.end = g.cellCenter(r.last);
+  } else if (r.end == WalkEnd::Reached) {
+    res.end = {origin.x + config.max_range_m * std::cos(angle),
+               origin.y + config.max_range_m * std::sin(angle)};
+  } else if (r.steps > 0) {
+    res.end = g.cellCenter(r.last);
+  }
+  return res;
+}
+
+bool KnowledgeMap::blockTest(int x, int y) const {
+  const int bx = static_cast<int>(block_of_x_[x]);
+  const int by = static_cast<int>(block_row_of_y_[y]);
+  const std::uint32_t full =
+      static_cast<std::uint32_t>(block_) * static_cast<std::uint32_t>(block_);
+  for (int yy = std::max(0, by - 1); yy <= std::min(blocks_y_ - 1, by + 1); ++yy) {
+    for (int xx = std::max(0, bx - 1); xx <= std::min(blocks_x_ - 1, bx + 1); ++xx) {
+      if (block_unknown_[static_cast<std::size_t>(yy) * blocks_x_ + xx] == full) return true;
+    }
+  }
+  return false;
+}
+
+bool KnowledgeMap::isValidFrontier(std::size_t index) const {
+  if (frontier_pos_[index] == kNoPos) return false;
+  if (config_.frontier.require_passable && near_obstacles_[index] != 0) return false;
+  if (block_ > 0) {
+    const Cell c = geometry_.cellAt(index);
+    if (!blockTest(c.x, c.y)) return false;
+  }
+  return true;
+}
+
+int KnowledgeMap::unknownInBlock(int bx, int by) const {
+  if (block_ == 0 || bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_) return 0;
+  return static_cast<int>(block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx]);
+}
+
+int KnowledgeMap::recountUnknownInBlock(int bx, int by) const {
+  if (block_ == 0 || bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_) return 0;
+  int n = 0;
+  for (int y = by * block_; y < std::min(geometry_.height, (by + 1) * block_); ++y) {
+    for (int x = bx * block_; x < std::min(geometry_.width, (bx + 1) * block_); ++x) {
+      n += states_.at({x, y}) == CellState::Unknown ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+Cell KnowledgeMap::nearestTraversable(Cell from, int max_radius_cells) const {
+  // Rings of growing Chebyshev radius k; a ring at k holds no cell nearer than k, so stop once
+  // k^2 exceeds the best squared distance found.
+  long long best_d2 = std::numeric_limits<long long>::max();
+  std::size_t best_i = 0;
+  Cell best{-1, -1};
+  const long long rmax2 = static_cast<long long>(max_radius_cells) * max_radius_cells;
+  for (int k = 0; k <= max_radius_cells; ++k) {
+    if (static_cast<long long>(k) * k > best_d2) break;
+    for (int dy = -k; dy <= k; ++dy) {
+      const bool edge_row = dy == -k || dy == k;
+      for (int dx = -k; dx <= k; dx += edge_row ? 1 : 2 * k) {
+        const Cell c{from.x + dx, from.y + dy};
+        if (!geometry_.contains(c)) {
+          if (k == 0) break;
+          continue;
+        }
+        const long long d2 = static_cast<long long>(dx) * dx + static_cast<long long>(dy) * dy;
+        if (d2 > rmax2) continue;
+        const std::size_t i = geometry_.index(c);
+        if (!isTraversable(i)) continue;
+        if (d2 < best_d2 || (d2 == best_d2 && i < best_i)) {
+          best_d2 = d2;
+          best_i = i;
+          best = c;
+        }
+        if (k == 0) break;
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<std::uint32_t> KnowledgeMap::recomputeFrontiers() const {
+  std::vector<std::uint32_t> out;
+  const int w = geometry_.width, h = geometry_.height;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (states_.at({x, y}) != CellState::Unknown) continue;
+      const bool f = (x > 0 && states_.at({x - 1, y}) == CellState::Free) ||
+                     (x + 1 < w && states_.at({x + 1, y}) == CellState::Free) ||
+                     (y > 0 && states_.at({x, y - 1}) == CellState::Free) ||
+                     (y + 1 < h && states_.at({x, y + 1}) == CellState::Free);
+      if (f) out.push_back(static_cast<std::uint32_t>(geometry_.index({x, y})));
+    }
+  }
+  return out;
+}
+
+bool KnowledgeMap::recomputeTraversable(std::size_t index) const {
+  if (states_[index] != CellState::Free) return false;
+  const Cell c = geometry_.cellAt(index);
+  const int r = isqrtFloor(radius2_cells_);
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy > radius2_cells_) continue;
+      const Cell n{c.x + dx, c.y + dy};
+      if (geometry_.contains(n) && states_.at(n) == CellState::Occupied) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace exsim

@@ -1,0 +1,95 @@
+#include "mapping/knowledge_map.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "sensor/scanner.h"
+
+namespace exsim {
+namespace {
+
+// Uniform integer in [lo, hi] from the engine's raw output (portable, unlike
+// std::uniform_int_distribution).
+int uniformInt(std::mt19937_64& rng, int lo, int hi) {
+  return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+}
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+GridGeometry smallGeometry(int w, int h, double res = 0.01) {
+  GridGeometry g;
+  g.resolution = res;
+  g.width = w;
+  g.height = h;
+  return g;
+}
+
+TruthMap randomRectangles(std::mt19937_64& rng, int w, int h, int rects) {
+  TruthMap t(smallGeometry(w, h), CellState::Free);
+  for (int r = 0; r < rects; ++r) {
+    const int x0 = uniformInt(rng, 0, w - 1), y0 = uniformInt(rng, 0, h - 1);
+    const int x1 = std::min(w - 1, x0 + uniformInt(rng, 0, 15));
+    const int y1 = std::min(h - 1, y0 + uniformInt(rng, 0, 15));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) t.at({x, y}) = CellState::Occupied;
+  }
+  return t;
+}
+
+void expectConsistent(const KnowledgeMap& m) {
+  std::vector<std::uint32_t> inc = m.frontierCells();
+  std::sort(inc.begin(), inc.end());
+  ASSERT_EQ(inc, m.recomputeFrontiers());
+  for (std::size_t i = 0; i < m.states().size(); ++i) {
+    ASSERT_EQ(m.isFrontier(i),
+              std::binary_search(inc.begin(), inc.end(), static_cast<std::uint32_t>(i)));
+    ASSERT_EQ(m.isTraversable(i), m.recomputeTraversable(i)) << "cell " << i;
+  }
+  for (int by = 0; by < m.blocksY(); ++by)
+    for (int bx = 0; bx < m.blocksX(); ++bx)
+      ASSERT_EQ(m.unknownInBlock(bx, by), m.recountUnknownInBlock(bx, by));
+  std::size_t nf = 0, no = 0;
+  for (std::size_t i = 0; i < m.states().size(); ++i) {
+    nf += m.state(i) == CellState::Free;
+    no += m.state(i) == CellState::Occupied;
+  }
+  EXPECT_EQ(nf, m.freeCount());
+  EXPECT_EQ(no, m.occupiedCount());
+}
+
+TEST(KnowledgeMapProperty, IncrementalEqualsRecomputed) {
+  std::mt19937_64 rng(12345);
+  for (int trial = 0; trial < 6; ++trial) {
+    const TruthMap truth = randomRectangles(rng, 120, 120, 25);
+    MappingConfig mc;
+    mc.robot_radius_m = 0.03 + 0.02 * trial;
+    mc.frontier.min_unknown_block_m = 0.05 + 0.03 * trial;
+    KnowledgeMap map(truth.geometry(), mc);
+    ScannerConfig sc;
+    sc.max_range_m = 0.2 + 0.2 * trial;
+    sc.min_range_m = trial % 2 ? 0.05 : 0.0;
+    BeamTrace trace;
+    for (int batch = 0; batch < 5; ++batch) {
+      const Vec2 o{uniform01(rng) * 1.2, uniform01(rng) * 1.2};
+      for (int b = 0; b < 60; ++b) {
+        const double a = uniform01(rng) * 6.283185307179586;
+        if (b % 2) {
+          traceBeam(truth, o, a, sc, trace);
+          map.applyBeam(trace);
+        } else {
+          map.scanBeam(truth, o, a, sc);
+        }
+      }
+      expectConsistent(map);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace exsim
