@@ -1,0 +1,199 @@
+#include "planning/path_smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exsim {
+namespace {
+
+// Lines shorter than this are dropped: they only carry a meaningless heading. [m]
+constexpr double kMinLineLength = 1e-9;
+// Turns smaller than this are straight on. [rad]
+constexpr double kStraightAngle = 1e-9;
+
+double norm(Vec2 v) {
+  return std::hypot(v.x, v.y);
+}
+Vec2 sub(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+
+// Appends a line from the path's end (or 'from') to 'to', unless it is negligibly short.
+void addLine(ReferencePath& path, Vec2 from, Vec2 to) {
+  const Vec2 start = path.empty() ? from : path.back();
+  if (norm(sub(to, start)) < kMinLineLength) return;
+  path.lineTo(start, to);
+}
+
+// Drops repeated points and the middle of straight-on triples.
+std::vector<Vec2> simplify(const std::vector<Vec2>& in) {
+  std::vector<Vec2> out;
+  for (const Vec2& p : in) {
+    if (!out.empty() && norm(sub(p, out.back())) < kMinLineLength) continue;
+    if (out.size() >= 2) {
+      const Vec2 a = sub(out.back(), out[out.size() - 2]);
+      const Vec2 b = sub(p, out.back());
+      const double turn = std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
+      if (std::abs(turn) < kStraightAngle)
+        out.back() = p;
+      else
+        out.push_back(p);
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void describeParameters(SmoothingConfig& config, ParameterList& out) {
+  out.push_back({"smoothing.min_turn_radius_m", &config.min_turn_radius_m,
+                 "Smallest corner arc radius of the reference path (half axle) [m]", 1e-6});
+  out.push_back({"smoothing.preferred_turn_radius_m", &config.preferred_turn_radius_m,
+                 "Corner arc radius tried first [m]", 1e-6});
+  out.push_back({"smoothing.radius_shrink_factor", &config.radius_shrink_factor,
+                 "Factor applied to the radius on each retry, in (0, 1)", 0.01, 0.99});
+  out.push_back(
+      {"smoothing.shorten", &config.shorten, "Shorten the grid path by line of sight first"});
+}
+
+bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
+                   const CellPredicate& traversable) {
+  // Pieces of arc length <= res/4: every point of one lies within half its length of its
+  // midpoint, so the cells meeting that square are all the cells the piece can touch.
+  const double res = g.resolution;
+  const int n = std::max(1, static_cast<int>(std::ceil(piece.length / (0.25 * res))));
+  const double half = piece.length / (2.0 * n) + 1e-9 * res;
+  int last[4] = {1, 0, 1, 0};  // empty range: nothing checked yet
+  for (int k = 0; k < n; ++k) {
+    const Vec2 m = segmentAt(piece, (k + 0.5) * piece.length / n).position;
+    const int x0 = static_cast<int>(std::floor((m.x - half - g.origin_x) / res));
+    const int x1 = static_cast<int>(std::floor((m.x + half - g.origin_x) / res));
+    const int y0 = static_cast<int>(std::floor((m.y - half - g.origin_y) / res));
+    const int y1 = static_cast<int>(std::floor((m.y + half - g.origin_y) / res));
+    if (x0 == last[0] && x1 == last[1] && y0 == last[2] && y1 == last[3]) continue;
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const Cell c{x, y};
+        if (!g.contains(c) || !traversable(c)) return false;
+      }
+    }
+    last[0] = x0, last[1] = x1, last[2] = y0, last[3] = y1;
+  }
+  return true;
+}
+
+bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
+                     const CellPredicate& traversable) {
+  const Vec2 d = sub(b, a);
+  return pieceInCSpace({a, std::atan2(d.y, d.x), 0.0, norm(d)}, geometry, traversable);
+}
+
+std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                              const CellPredicate& traversable) {
+  std::vector<Vec2> pts;
+  pts.reserve(grid_path.size());
+  for (const Cell& c : grid_path) pts.push_back(g.cellCenter(c));
+  if (pts.size() <= 2) return pts;
+  std::vector<Vec2> out{pts.front()};
+  const std::size_t last = pts.size() - 1;
+  auto visible = [&](std::size_t a, std::size_t b) {
+    return segmentInCSpace(pts[a], pts[b], g, traversable);
+  };
+  std::size_t a = 0;
+  while (a < last) {
+    // The next grid cell is always reachable (a legal grid step passes the thick check), so
+    // 'lo' starts there. Visibility along the path is not monotone; probing doubles the jump
+    // while visible, then bisects the last gap: O(log n) checks per kept point.
+    std::size_t lo = a + 1;
+    std::size_t hi = last + 1;  // first index known not visible (or past the end)
+    for (std::size_t jump = 2;; jump *= 2) {
+      const std::size_t c = std::min(a + jump, last);
+      if (c <= lo) break;
+      if (visible(a, c)) {
+        lo = c;
+        if (c == last) break;
+      } else {
+        hi = c;
+        break;
+      }
+    }
+    while (hi - lo > 1 && lo < last) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (visible(a, mid))
+        lo = mid;
+      else
+        hi = mid;
+    }
+    out.push_back(pts[lo]);
+    a = lo;
+  }
+  return out;
+}
+
+SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry& g,
+                          const CellPredicate& traversable, const SmoothingConfig& config) {
+  SmoothedPath out;
+  const std::vector<Vec2> p = simplify(polyline);
+  out.polyline = p;
+  if (p.size() < 2) return out;
+  const double r_min = config.min_turn_radius_m;
+  const double r_pref = std::max(config.preferred_turn_radius_m, r_min);
+  const double shrink = std::clamp(config.radius_shrink_factor, 0.01, 0.99);
+  const std::size_t m = p.size() - 1;
+  double used_in = 0.0;  // length of the incoming segment already used by the previous arc
+  for (std::size_t i = 1; i < m; ++i) {
+    const Vec2 a = sub(p[i], p[i - 1]);
+    const Vec2 b = sub(p[i + 1], p[i]);
+    const double l1 = norm(a), l2 = norm(b);
+    const Vec2 d1{a.x / l1, a.y / l1}, d2{b.x / l2, b.y / l2};
+    const double turn = std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y);
+    const double tan_half = std::tan(0.5 * std::abs(turn));
+    // A segment between two corners gives each at most half; end segments give all.
+    const double avail = std::min(l1 - used_in, i + 1 == m ? l2 : 0.5 * l2);
+    const double r_fit = std::min(r_pref, avail / tan_half);
+    double chosen = 0.0;
+    PathSegment arc;
+    for (double r = r_fit; r >= r_min * (1.0 - 1e-12);
+         r = (r > r_min && r * shrink < r_min) ? r_min : r * shrink) {
+      const double t = r * tan_half;
+      arc = {{p[i].x - d1.x * t, p[i].y - d1.y * t},
+             std::atan2(d1.y, d1.x),
+             (turn > 0 ? 1.0 : -1.0) / r,
+             r * std::abs(turn)};
+      if (pieceInCSpace(arc, g, traversable)) {
+        chosen = r;
+        break;
+      }
+      if (r == r_min) break;
+    }
+    if (chosen > 0.0) {
+      addLine(out.path, p[i - 1], arc.start);
+      out.path.append(arc);
+      ++out.arcs;
+      if (chosen < r_pref * (1.0 - 1e-12)) ++out.reduced_arcs;
+      used_in = chosen * tan_half;
+    } else {
+      // No arc fits (U-turn, tight corner, too short segments): keep the polyline corner.
+      addLine(out.path, p[i - 1], p[i]);
+      ++out.sharp_corners;
+      used_in = 0.0;
+    }
+  }
+  addLine(out.path, p[m - 1], p[m]);
+  return out;
+}
+
+SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                        const CellPredicate& traversable, const SmoothingConfig& config) {
+  std::vector<Vec2> pts;
+  if (config.shorten) {
+    pts = shortenPath(grid_path, g, traversable);
+  } else {
+    for (const Cell& c : grid_path) pts.push_back(g.cellCenter(c));
+  }
+  return roundCorners(pts, g, traversable, config);
+}
+
+}  // namespace exsim
