@@ -59,8 +59,11 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   }
 
   if (config.frontier.min_unknown_block_m > 0.0) {
-    block_ = std::max(1, static_cast<int>(std::lround(config.frontier.min_unknown_block_m /
-                                                      geometry.resolution)));
+    square_ = std::max(1, static_cast<int>(std::lround(config.frontier.min_unknown_block_m /
+                                                       geometry.resolution)));
+    // For the exact rule the blocks are a prefilter: an interval of B cells always contains a
+    // whole aligned interval of (B + 1) / 2 cells.
+    block_ = config.frontier.exact_unknown_square ? (square_ + 1) / 2 : square_;
     blocks_x_ = (geometry.width + block_ - 1) / block_;
     blocks_y_ = (geometry.height + block_ - 1) / block_;
     block_unknown_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0);
@@ -240,12 +243,57 @@ bool KnowledgeMap::blockTest(int x, int y) const {
   return false;
 }
 
+bool KnowledgeMap::anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const {
+  // Blocks lying wholly inside [x_lo, x_hi] x [y_lo, y_hi].
+  const int bx0 = (x_lo + block_ - 1) / block_, bx1 = (x_hi + 1) / block_ - 1;
+  const int by0 = (y_lo + block_ - 1) / block_, by1 = (y_hi + 1) / block_ - 1;
+  const std::uint32_t full =
+      static_cast<std::uint32_t>(block_) * static_cast<std::uint32_t>(block_);
+  for (int by = by0; by <= by1; ++by) {
+    for (int bx = bx0; bx <= bx1; ++bx) {
+      if (block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx] == full) return true;
+    }
+  }
+  return false;
+}
+
+bool KnowledgeMap::squareTest(int x, int y) const {
+  const int b = square_;
+  const int w = geometry_.width, h = geometry_.height;
+  const CellState* s = states_.data().data();
+  for (int q = 0; q < 4; ++q) {
+    const int qx = (q & 1) ? -1 : 1;
+    const int qy = (q & 2) ? -1 : 1;
+    const int x_lo = qx > 0 ? x : x - b + 1, x_hi = x_lo + b - 1;
+    const int y_lo = qy > 0 ? y : y - b + 1, y_hi = y_lo + b - 1;
+    // Cells outside the grid count as known: the square must fit.
+    if (x_lo < 0 || y_lo < 0 || x_hi >= w || y_hi >= h) continue;
+    if (!anyFullBlock(x_lo, x_hi, y_lo, y_hi)) continue;
+    // Rows nearest the frontier cell first: a sliver fails on its first rows.
+    bool ok = true;
+    for (int k = 0; k < b && ok; ++k) {
+      const int yy = y + qy * k;
+      const CellState* row = s + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+      for (int xx = x_lo; xx <= x_hi; ++xx) {
+        if (row[xx] != CellState::Unknown) {
+          ok = false;
+          break;
+        }
+      }
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   if (frontier_pos_[index] == kNoPos) return false;
   if (config_.frontier.require_passable && near_obstacles_[index] != 0) return false;
   if (block_ > 0) {
     const Cell c = geometry_.cellAt(index);
-    if (!blockTest(c.x, c.y)) return false;
+    if (!(config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y))) {
+      return false;
+    }
   }
   return true;
 }

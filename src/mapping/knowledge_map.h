@@ -15,9 +15,14 @@ namespace exsim {
 struct FrontierConfig {
   /// A robot disc centred on the frontier cell must touch no known occupied cell.
   bool require_passable = true;
-  /// Side of a fully unknown square block that must lie next to the frontier cell, so
-  /// slivers between beams do not count; 0 disables. [Limit: >= 0] [Units: m]
+  /// Side B of a fully unknown square that must lie behind the frontier cell, so slivers
+  /// between beams do not count; 0 disables. [Limit: >= 0] [Units: m]
   double min_unknown_block_m = 0.35;
+  /// true: some B x B square with the frontier cell at one of its corners is all unknown and
+  /// inside the grid (exact; the default). false: one of the 3 x 3 grid-aligned B-blocks around
+  /// the cell's block is all unknown (coarser: also admits cells up to ~B inside a scanned room
+  /// in front of a doorway, see docs/valid_frontiers.md).
+  bool exact_unknown_square = true;
 };
 
 /// What the robot knows and what follows from it.
@@ -80,8 +85,10 @@ class KnowledgeMap {
   int radiusSquaredCells() const { return radius2_cells_; }
   /// A frontier cell that passes the FrontierConfig rule.
   bool isValidFrontier(std::size_t index) const;
-  /// Side of the unknown blocks of the valid-frontier rule; 0 when the block test is off. [Units:
-  /// cells]
+  /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
+  int unknownSquareSideCells() const { return square_; }
+  /// Side of the grid-aligned blocks whose unknown cells are counted: B for the aligned-block
+  /// rule, (B + 1) / 2 for the exact rule (so every B-square holds a whole block). [Units: cells]
   int blockSideCells() const { return block_; }
   /// Unknown cells in block (bx, by) (cells outside the grid count as known).
   int unknownInBlock(int bx, int by) const;
@@ -118,6 +125,8 @@ class KnowledgeMap {
   void removeFrontier(std::uint32_t i);
   void stampObstacle(int x, int y);
   bool blockTest(int x, int y) const;
+  bool squareTest(int x, int y) const;
+  bool anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const;
 
   GridGeometry geometry_;
   MappingConfig config_;
@@ -130,6 +139,7 @@ class KnowledgeMap {
   std::vector<Span> disc_;
   int radius2_cells_ = 0;
   // Unknown-cell counts per block_ x block_ block, row-major, and cell -> block lookups.
+  int square_ = 0;
   int block_ = 0;
   int blocks_x_ = 0;
   int blocks_y_ = 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <set>
@@ -42,6 +43,52 @@ TruthMap randomRectangles(std::mt19937_64& rng, int w, int h, int rects) {
   return t;
 }
 
+// The valid-frontier rule evaluated from scratch, independent of the incremental counters.
+bool referenceValid(const KnowledgeMap& m, std::size_t i) {
+  const GridGeometry& g = m.geometry();
+  const Cell c = g.cellAt(i);
+  auto st = [&](int x, int y) { return m.states().at({x, y}); };
+  const bool frontier = st(c.x, c.y) == CellState::Unknown &&
+                        ((c.x > 0 && st(c.x - 1, c.y) == CellState::Free) ||
+                         (c.x + 1 < g.width && st(c.x + 1, c.y) == CellState::Free) ||
+                         (c.y > 0 && st(c.x, c.y - 1) == CellState::Free) ||
+                         (c.y + 1 < g.height && st(c.x, c.y + 1) == CellState::Free));
+  if (!frontier) return false;
+  const FrontierConfig& fc = m.config().frontier;
+  if (fc.require_passable) {
+    const double r = m.config().robot_radius_m / g.resolution;
+    const int ri = static_cast<int>(r) + 1;
+    for (int y = std::max(0, c.y - ri); y <= std::min(g.height - 1, c.y + ri); ++y)
+      for (int x = std::max(0, c.x - ri); x <= std::min(g.width - 1, c.x + ri); ++x)
+        if (st(x, y) == CellState::Occupied && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <=
+                                                   static_cast<int>(std::floor(r * r + 1e-9)))
+          return false;
+  }
+  if (fc.min_unknown_block_m <= 0.0) return true;
+  const int b = std::max(1, static_cast<int>(std::lround(fc.min_unknown_block_m / g.resolution)));
+  auto allUnknown = [&](int x0, int y0, int x1, int y1) {
+    if (x0 < 0 || y0 < 0 || x1 >= g.width || y1 >= g.height) return false;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (st(x, y) != CellState::Unknown) return false;
+    return true;
+  };
+  if (fc.exact_unknown_square) {
+    for (int qx : {0, 1})
+      for (int qy : {0, 1}) {
+        const int x0 = qx ? c.x - b + 1 : c.x, y0 = qy ? c.y - b + 1 : c.y;
+        if (allUnknown(x0, y0, x0 + b - 1, y0 + b - 1)) return true;
+      }
+    return false;
+  }
+  const int bx = c.x / b, by = c.y / b;
+  for (int yy = by - 1; yy <= by + 1; ++yy)
+    for (int xx = bx - 1; xx <= bx + 1; ++xx)
+      if (xx >= 0 && yy >= 0 && allUnknown(xx * b, yy * b, xx * b + b - 1, yy * b + b - 1))
+        return true;
+  return false;
+}
+
 void expectConsistent(const KnowledgeMap& m) {
   std::vector<std::uint32_t> inc = m.frontierCells();
   std::sort(inc.begin(), inc.end());
@@ -54,6 +101,7 @@ void expectConsistent(const KnowledgeMap& m) {
   for (int by = 0; by < m.blocksY(); ++by)
     for (int bx = 0; bx < m.blocksX(); ++bx)
       ASSERT_EQ(m.unknownInBlock(bx, by), m.recountUnknownInBlock(bx, by));
+  for (std::uint32_t f : inc) ASSERT_EQ(m.isValidFrontier(f), referenceValid(m, f)) << "cell " << f;
   std::size_t nf = 0, no = 0;
   for (std::size_t i = 0; i < m.states().size(); ++i) {
     nf += m.state(i) == CellState::Free;
@@ -70,6 +118,7 @@ TEST(KnowledgeMapProperty, IncrementalEqualsRecomputed) {
     MappingConfig mc;
     mc.robot_radius_m = 0.03 + 0.02 * trial;
     mc.frontier.min_unknown_block_m = 0.05 + 0.03 * trial;
+    mc.frontier.exact_unknown_square = trial % 3 != 2;
     KnowledgeMap map(truth.geometry(), mc);
     ScannerConfig sc;
     sc.max_range_m = 0.2 + 0.2 * trial;
