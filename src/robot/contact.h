@@ -1,0 +1,15 @@
+#pragma once
+
+#include "grid/cell.h"
+#include "grid/grid.h"
+
+namespace exsim {
+
+/// True if the disc of 'radius_m' around 'center' overlaps an occupied cell of the ground
+/// truth: exact disc-versus-square test over the cells of the disc's bounding box (a cell
+/// overlaps when its closest point is strictly nearer than the radius; touching does not
+/// count). Cells outside the grid count as occupied. The sim calls it every tick; a contact
+/// stops the robot, is counted and forces a replan (the sim's job, SPEC 6).
+bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m);
+
+}  // namespace exsim
