@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,11 +19,17 @@ struct BundledMapInfo {
   long long cells = 0;
 };
 
-/// All bundled maps: the five paper kinds at fixed seeds, then the real maps in maps/.
+/// The seed of the bundled generated maps ("simple" is generateMap(Simple, kBundledMapSeed)).
+inline constexpr std::uint64_t kBundledMapSeed = 1;
+
+/// All bundled maps: the five paper kinds at fixed seeds, then the real maps in maps/
+/// (each folder NAME holding NAME/NAME.yaml), sorted by name.
 std::vector<BundledMapInfo> bundledMaps();
 /// The bundled map called 'name', if any.
 std::optional<BundledMapInfo> findBundledMap(const std::string& name);
 /// The folder holding the bundled real maps (EXSIM_MAPS_DIR env, else the build's default).
 std::string bundledMapsDir();
+/// Describes one real map from its YAML and image header (kind "ros", source = the YAML).
+BundledMapInfo describeRosMap(const std::string& name, const std::string& yaml_path);
 
 }  // namespace exsim

@@ -1,0 +1,285 @@
+#include "grid/free_region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "grid/error.h"
+
+namespace exsim {
+
+namespace {
+
+constexpr std::int32_t kNoSite = std::numeric_limits<std::int32_t>::max();
+
+// Lower envelope of parabolas (x - p)^2 + f[p] over p in [0, n), evaluated at x in [0, n).
+// f < 0 marks "no site". All inputs are integers below 2^26, so the intersections are
+// rationals with small denominators: IEEE division resolves every comparison exactly and the
+// result does not depend on the machine.
+void envelope1d(const std::vector<double>& f, int n, std::vector<int>& v, std::vector<double>& z,
+                std::vector<double>& out) {
+  const double inf = std::numeric_limits<double>::infinity();
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] < 0) continue;
+    double s = -inf;
+    while (k >= 0) {
+      const int p = v[k];
+      s = ((f[q] + static_cast<double>(q) * q) - (f[p] + static_cast<double>(p) * p)) /
+          (2.0 * (q - p));
+      if (s <= z[k]) {
+        --k;
+      } else {
+        break;
+      }
+    }
+    ++k;
+    v[k] = q;
+    z[k] = k == 0 ? -inf : s;
+  }
+  if (k < 0) {
+    for (int x = 0; x < n; ++x) out[x] = -1;
+    return;
+  }
+  z[k + 1] = inf;
+  int j = 0;
+  for (int x = 0; x < n; ++x) {
+    while (z[j + 1] < x) ++j;
+    const double d = x - v[j];
+    out[x] = d * d + f[v[j]];
+  }
+}
+
+// Components of a mask, found on horizontal runs of cells (union-find over runs that touch
+// in neighbouring rows), which is much faster than a cell-by-cell flood on large maps.
+struct RunComponents {
+  struct Run {
+    int y, x0, x1;  // cells [x0, x1) of row y
+  };
+  std::vector<Run> runs;
+  std::vector<std::int32_t> component;  // per run, 0..count-1
+  std::vector<std::size_t> sizes;       // cells per component
+
+  // Writes 'value' into 'out' for every cell of the runs whose component satisfies 'pick'.
+  template <typename Pick>
+  void paint(int width, std::vector<std::uint8_t>& out, Pick pick) const {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (!pick(component[r])) continue;
+      const auto& run = runs[r];
+      std::fill(out.begin() +
+                    static_cast<std::ptrdiff_t>(static_cast<std::size_t>(run.y) * width + run.x0),
+                out.begin() +
+                    static_cast<std::ptrdiff_t>(static_cast<std::size_t>(run.y) * width + run.x1),
+                std::uint8_t{1});
+    }
+  }
+};
+
+RunComponents labelRuns(int w, int h, const std::vector<std::uint8_t>& mask, bool eight) {
+  RunComponents rc;
+  std::vector<std::int32_t> parent;
+  const auto find = [&](std::int32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  std::size_t prev_begin = 0, prev_end = 0;
+  for (int y = 0; y < h; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * w;
+    const std::size_t cur_begin = rc.runs.size();
+    for (int x = 0; x < w;) {
+      if (!mask[row + x]) {
+        ++x;
+        continue;
+      }
+      int x1 = x;
+      while (x1 < w && mask[row + x1]) ++x1;
+      rc.runs.push_back({y, x, x1});
+      parent.push_back(static_cast<std::int32_t>(parent.size()));
+      x = x1;
+    }
+    const std::size_t cur_end = rc.runs.size();
+    // Two-pointer sweep: runs of this row against runs of the previous row.
+    const int reach = eight ? 1 : 0;
+    std::size_t p = prev_begin;
+    for (std::size_t c = cur_begin; c < cur_end; ++c) {
+      const auto& cr = rc.runs[c];
+      while (p < prev_end && rc.runs[p].x1 + reach <= cr.x0) ++p;
+      for (std::size_t q = p; q < prev_end && rc.runs[q].x0 < cr.x1 + reach; ++q) {
+        const std::int32_t a = find(static_cast<std::int32_t>(q));
+        const std::int32_t b = find(static_cast<std::int32_t>(c));
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    prev_begin = cur_begin;
+    prev_end = cur_end;
+  }
+  // Components numbered in order of their first run (bottom row first, then left to right).
+  rc.component.assign(rc.runs.size(), -1);
+  std::vector<std::int32_t> id_of_root(rc.runs.size(), -1);
+  for (std::size_t r = 0; r < rc.runs.size(); ++r) {
+    const std::int32_t root = find(static_cast<std::int32_t>(r));
+    if (id_of_root[root] < 0) {
+      id_of_root[root] = static_cast<std::int32_t>(rc.sizes.size());
+      rc.sizes.push_back(0);
+    }
+    rc.component[r] = id_of_root[root];
+    rc.sizes[id_of_root[root]] += static_cast<std::size_t>(rc.runs[r].x1 - rc.runs[r].x0);
+  }
+  return rc;
+}
+
+}  // namespace
+
+std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
+                                                 const std::vector<std::uint8_t>& is_site,
+                                                 bool outside_is_site) {
+  if (width < 0 || height < 0 ||
+      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("squaredDistanceToSites: mask size does not match the grid");
+  }
+  const std::size_t n = is_site.size();
+  std::vector<std::int32_t> result(n, kNoSite);
+  if (n == 0) return result;
+  // Pass 1, per column: distance to the nearest site in the same column (-1 = none), swept
+  // a whole row at a time so that memory is read in order.
+  std::vector<std::int32_t> g(n, -1);
+  const std::int32_t none = -1;
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      if (is_site[i]) {
+        g[i] = 0;
+      } else if (y > 0 && g[i - width] >= 0) {
+        g[i] = g[i - width] + 1;
+      } else {
+        g[i] = (y == 0 && outside_is_site) ? 1 : none;
+      }
+    }
+  }
+  for (int y = height - 1; y >= 0; --y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      std::int32_t below = none;
+      if (y + 1 < height) {
+        if (g[i + width] >= 0) below = g[i + width] + 1;
+      } else if (outside_is_site) {
+        below = 1;
+      }
+      if (below >= 0 && (g[i] < 0 || below < g[i])) g[i] = below;
+    }
+  }
+  // Pass 2, per row: lower envelope over the row, with the outside as two extra sites at
+  // x = -1 and x = width when asked.
+  const int m = width + 2;
+  std::vector<double> f(m), out(m), z(m + 1);
+  std::vector<int> v(m);
+  for (int y = 0; y < height; ++y) {
+    f[0] = outside_is_site ? 0.0 : -1.0;
+    f[m - 1] = f[0];
+    for (int x = 0; x < width; ++x) {
+      const std::int32_t gv = g[static_cast<std::size_t>(y) * width + x];
+      f[x + 1] = gv < 0 ? -1.0 : static_cast<double>(gv) * gv;
+    }
+    envelope1d(f, m, v, z, out);
+    for (int x = 0; x < width; ++x) {
+      const double d = out[x + 1];
+      result[static_cast<std::size_t>(y) * width + x] =
+          d < 0 ? kNoSite : static_cast<std::int32_t>(d);
+    }
+  }
+  return result;
+}
+
+std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
+  if (!(radius_m > 0) || !std::isfinite(radius_m) || !(resolution_m > 0) ||
+      !std::isfinite(resolution_m)) {
+    throw InputError("robot radius and grid resolution must be finite and > 0");
+  }
+  const double rc = radius_m / resolution_m;
+  return static_cast<std::int64_t>(std::ceil(rc * rc - 1e-6));
+}
+
+std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
+  const std::int64_t r2 = robotFitThresholdCells2(radius_m, map.geometry().resolution);
+  std::vector<std::uint8_t> occupied(map.size());
+  for (std::size_t i = 0; i < map.size(); ++i) occupied[i] = map[i] != CellState::Free;
+  const auto d2 = squaredDistanceToSites(map.width(), map.height(), occupied, true);
+  std::vector<std::uint8_t> fit(map.size());
+  for (std::size_t i = 0; i < map.size(); ++i) fit[i] = !occupied[i] && d2[i] >= r2;
+  return fit;
+}
+
+int countRobotRegions(const TruthMap& map, double radius_m) {
+  return static_cast<int>(
+      labelRuns(map.width(), map.height(), robotFitMask(map, radius_m), true).sizes.size());
+}
+
+std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
+  const int w = map.width(), h = map.height();
+  const std::int64_t r2 = robotFitThresholdCells2(robot_radius_m, map.geometry().resolution);
+  std::size_t filled = 0;
+  std::vector<std::uint8_t> main_mask(map.size(), 0);
+  bool have_main = false;
+  // Each round removes at least one robot-fitting cell, so this ends.
+  for (;;) {
+    const RunComponents rc = labelRuns(w, h, robotFitMask(map, robot_radius_m), true);
+    if (rc.sizes.empty()) break;
+    std::int32_t main = 0;
+    for (std::size_t c = 1; c < rc.sizes.size(); ++c) {
+      if (rc.sizes[c] > rc.sizes[static_cast<std::size_t>(main)])
+        main = static_cast<std::int32_t>(c);
+    }
+    std::fill(main_mask.begin(), main_mask.end(), std::uint8_t{0});
+    rc.paint(w, main_mask, [&](std::int32_t c) { return c == main; });
+    have_main = true;
+    if (rc.sizes.size() == 1) break;
+    // Fill the other pockets: every cell a robot centred in them could touch, except the
+    // cells a robot in the main region touches, so the main region keeps its clearance.
+    std::vector<std::uint8_t> other(map.size(), 0);
+    rc.paint(w, other, [&](std::int32_t c) { return c != main; });
+    const auto d_main = squaredDistanceToSites(w, h, main_mask, false);
+    const auto d_other = squaredDistanceToSites(w, h, other, false);
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      if (map[i] != CellState::Free) continue;
+      if (other[i] || (d_other[i] < r2 && d_main[i] >= r2)) {
+        map[i] = CellState::Occupied;
+        ++filled;
+      }
+    }
+  }
+  // Keep the 4-connected free components holding the main region (there is one: the main
+  // region is 8-connected and the cells beside a diagonal step are free), or, when nothing
+  // fits the robot, the largest free component.
+  std::vector<std::uint8_t> free_mask(map.size());
+  for (std::size_t i = 0; i < map.size(); ++i) free_mask[i] = map[i] == CellState::Free;
+  const RunComponents fc = labelRuns(w, h, free_mask, false);
+  std::vector<std::uint8_t> keep(fc.sizes.size(), 0);
+  if (have_main) {
+    for (std::size_t r = 0; r < fc.runs.size(); ++r) {
+      const auto& run = fc.runs[r];
+      const std::size_t row = static_cast<std::size_t>(run.y) * w;
+      for (int x = run.x0; x < run.x1 && !keep[fc.component[r]]; ++x) {
+        if (main_mask[row + x]) keep[fc.component[r]] = 1;
+      }
+    }
+  } else if (!fc.sizes.empty()) {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < fc.sizes.size(); ++c) {
+      if (fc.sizes[c] > fc.sizes[best]) best = c;
+    }
+    keep[best] = 1;
+  }
+  for (std::size_t r = 0; r < fc.runs.size(); ++r) {
+    if (keep[fc.component[r]]) continue;
+    const auto& run = fc.runs[r];
+    const std::size_t row = static_cast<std::size_t>(run.y) * w;
+    for (int x = run.x0; x < run.x1; ++x) map[row + x] = CellState::Occupied;
+    filled += static_cast<std::size_t>(run.x1 - run.x0);
+  }
+  return filled;
+}
+
+}  // namespace exsim
