@@ -20,12 +20,23 @@ namespace exsim {
 // (KnowledgeMap::isValidFrontier). A frontier cell is unknown, so the robot can never stand
 // on it; the goal is where the robot stands to look into it. That frontier cell is reported
 // too. If the start cell itself borders a valid frontier, the goal is the start (distance 0).
+//
+// C-space crossing thin unknown cells: a thin-beam scanner (1 degree at 1 cm) leaves unknown
+// sliver lines between neighbouring beams beyond ~0.6 m. Known-free-only C-space (SPEC 4 read
+// literally) is then cut into radial strips that an 8-connected search without corner cutting
+// cannot leave, so frontiers a few metres away are unreachable after a stationary scan. By
+// default the planner also crosses *thin* unknown cells: unknown, no known occupied cell
+// within the robot radius, and in no all-unknown square of the valid-frontier rule (tested
+// with the map's unknown-block counts, conservatively), so never a valid frontier.
 
 /// Options of the closest-frontier search.
 struct FrontierSearchConfig {
   /// How far to look for a traversable start cell when the robot's own cell is not
   /// traversable; 0 = twice the robot radius. [Limit: >= 0] [Units: m]
   double start_search_radius_m = 0.0;
+  /// Also plan across thin unknown cells (slivers between beams, see above); false = known
+  /// free C-space only.
+  bool cross_thin_unknown = true;
 };
 
 /// Why a search ended.
@@ -115,12 +126,28 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
   return r;
 }
 
-/// Search view over a KnowledgeMap: traversable = C-space, goal = valid frontier.
+/// True if 'index' is an unknown cell that lies in no all-unknown square of the valid-frontier
+/// rule: no fully unknown block (KnowledgeMap::blockSideCells) lies wholly within one square
+/// side of it (aligned-block rule: none among the 3 x 3 blocks around it). Always false when
+/// the unknown-square rule is off.
+bool isThinUnknown(const KnowledgeMap& map, std::size_t index);
+
+/// The planner's C-space: KnowledgeMap::isTraversable, or, if cross_thin_unknown, a thin
+/// unknown cell with no known occupied cell within the robot radius.
+inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
+                               bool cross_thin_unknown) {
+  if (map.isTraversable(index)) return true;
+  return cross_thin_unknown && map.state(index) == CellState::Unknown &&
+         map.obstaclesWithinRadius(index) == 0 && isThinUnknown(map, index);
+}
+
+/// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
   const KnowledgeMap* map = nullptr;
+  bool cross_thin_unknown = true;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
-  bool traversable(std::size_t i) const { return map->isTraversable(i); }
+  bool traversable(std::size_t i) const { return plannerTraversable(*map, i, cross_thin_unknown); }
   bool goal(std::size_t i) const { return map->isValidFrontier(i); }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);

@@ -1,0 +1,189 @@
+#include "planning/frontier_search.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mapping/knowledge_map.h"
+#include "sensor/scanner.h"
+
+namespace exsim {
+namespace {
+
+GridGeometry geom(int w, int h, double res) {
+  GridGeometry g;
+  g.resolution = res;
+  g.width = w;
+  g.height = h;
+  return g;
+}
+
+// 40 x 20 cells of 5 cm; robot radius one cell. Known: free x in [0,29], y in [5,14], walled by
+// occupied rows y = 4 and y = 15; everything else unknown. Traversable: rows 6..13 (rows 5 and
+// 14 touch a wall), columns 0..29. Frontier: unknown column x = 30, rows 5..14.
+KnowledgeMap corridorMap(bool closed_end = false, double min_unknown_block_m = 0.0,
+                         int sliver_x = -1) {
+  MappingConfig mc;
+  mc.robot_radius_m = 0.05;
+  mc.frontier.min_unknown_block_m = min_unknown_block_m;
+  KnowledgeMap m(geom(40, 20, 0.05), mc);
+  const GridGeometry& g = m.geometry();
+  for (int x = 0; x <= 29; ++x) {
+    for (int y = 5; y <= 14; ++y)
+      if (x != sliver_x) m.markFree(g.index({x, y}));
+    m.markOccupied(g.index({x, 4}));
+    m.markOccupied(g.index({x, 15}));
+  }
+  if (closed_end)
+    for (int y = 4; y <= 15; ++y) m.markOccupied(g.index({30, y}));
+  return m;
+}
+
+TEST(ClosestFrontier, StraightToTheCorridorEnd) {
+  const KnowledgeMap m = corridorMap();
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestFrontier(m, {5, 10}, ws);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.status, FrontierSearchStatus::Found);
+  EXPECT_FALSE(r.start_relocated);
+  EXPECT_EQ(r.start, (Cell{5, 10}));
+  // (29,10) is 24 straight cells away; any other cell beside the frontier needs a sideways step.
+  EXPECT_EQ(r.goal, (Cell{29, 10}));
+  EXPECT_EQ(r.frontier.x, 30);
+  EXPECT_LE(std::abs(r.frontier.y - 10), 1);
+  EXPECT_TRUE(m.isValidFrontier(m.geometry().index(r.frontier)));
+  EXPECT_NEAR(r.distance_m, 24 * 0.05, 1e-9);
+  ASSERT_EQ(r.path.size(), 25u);
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(r.path[static_cast<std::size_t>(i)], (Cell{5 + i, 10}));
+  // Everything settled lies within the goal distance; there is something left in the queue.
+  EXPECT_GT(r.cells_queued, 0u);
+  for (std::uint32_t i = 0; i < ws.size(); ++i)
+    if (ws.settled(i)) {
+      EXPECT_TRUE(m.isTraversable(i));
+      EXPECT_LE(ws.distanceCells(i), 24.0 + 1e-9);
+    }
+}
+
+TEST(ClosestFrontier, RelocatesAStartBesideAWall) {
+  const KnowledgeMap m = corridorMap();
+  DijkstraWorkspace ws;
+  // (5,5) is free but touches the wall; (5,6) is the only traversable cell at distance 1.
+  FrontierSearchResult r = closestFrontier(m, {5, 5}, ws);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.start_relocated);
+  EXPECT_EQ(r.robot_cell, (Cell{5, 5}));
+  EXPECT_EQ(r.start, (Cell{5, 6}));
+  EXPECT_EQ(r.path.front(), (Cell{5, 6}));
+  EXPECT_EQ(r.goal, (Cell{29, 6}));
+  EXPECT_NEAR(r.distance_m, 24 * 0.05, 1e-9);
+  // Inside the wall: (5,6) is 2 cells away, within the default 2 x robot radius.
+  r = closestFrontier(m, {5, 4}, ws);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.start, (Cell{5, 6}));
+  // Deep in the unknown nothing is traversable nearby.
+  r = closestFrontier(m, {35, 10}, ws);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.status, FrontierSearchStatus::NoTraversableStart);
+  // A larger configured radius reaches the corridor end from there (x = 29 is 6 cells away).
+  FrontierSearchConfig cfg;
+  cfg.start_search_radius_m = 0.3;
+  r = closestFrontier(m, {35, 10}, ws, cfg);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.start, (Cell{29, 10}));
+  EXPECT_EQ(r.goal, (Cell{29, 10}));
+  EXPECT_EQ(r.distance_m, 0.0);
+  EXPECT_EQ(closestFrontier(m, {40, 10}, ws).status, FrontierSearchStatus::StartOutsideMap);
+}
+
+TEST(ClosestFrontier, ClosedCorridorHasNoFrontierAndIsSearchedWhole) {
+  const KnowledgeMap m = corridorMap(true);
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestFrontier(m, {5, 10}, ws);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.status, FrontierSearchStatus::NoReachableFrontier);
+  // Rows 6..13, columns 0..28 (column 29 touches the end wall).
+  EXPECT_EQ(r.cells_settled, 8u * 29u);
+  EXPECT_EQ(r.cells_queued, 0u);
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST(ClosestFrontier, CrossesAThinUnknownSliverOnlyIfAllowed) {
+  // An unknown column x = 15 across the corridor, as left between two beams. Square rule
+  // B = 7 cells: the column is in no all-unknown 7 x 7 square, the far end x = 30 is.
+  const KnowledgeMap m = corridorMap(false, 0.35, 15);
+  const std::size_t sliver = m.geometry().index({15, 10});
+  EXPECT_TRUE(m.isFrontier(sliver));
+  EXPECT_FALSE(m.isValidFrontier(sliver));
+  EXPECT_TRUE(isThinUnknown(m, sliver));
+  EXPECT_FALSE(isThinUnknown(m, m.geometry().index({35, 10})));
+  EXPECT_FALSE(isThinUnknown(m, m.geometry().index({10, 10})));  // known free
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestFrontier(m, {5, 10}, ws);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.goal, (Cell{29, 10}));
+  EXPECT_NEAR(r.distance_m, 24 * 0.05, 1e-9);
+  EXPECT_NE(std::find(r.path.begin(), r.path.end(), Cell{15, 10}), r.path.end());
+  FrontierSearchConfig strict;
+  strict.cross_thin_unknown = false;
+  const FrontierSearchResult s = closestFrontier(m, {5, 10}, ws, strict);
+  EXPECT_FALSE(s.found);
+  EXPECT_EQ(s.cells_settled, 8u * 15u);  // rows 6..13, columns 0..14: the sliver is a wall
+}
+
+// A 3 m room scanned once from its centre with the paper's scanner at 2 cm cells.
+struct RoomScan {
+  TruthMap truth;
+  KnowledgeMap map;
+};
+
+RoomScan scanRoom(bool doorway) {
+  const GridGeometry g = geom(300, 300, 0.02);
+  TruthMap truth(g, CellState::Free);
+  for (int i = 75; i <= 226; ++i) {
+    for (int t = 0; t < 2; ++t) {
+      truth.at({i, 75 + t}) = CellState::Occupied;
+      truth.at({i, 225 + t}) = CellState::Occupied;
+      truth.at({75 + t, i}) = CellState::Occupied;
+      truth.at({225 + t, i}) = CellState::Occupied;
+    }
+  }
+  if (doorway)  // 0.8 m gap in the right wall, y in [2.6, 3.4)
+    for (int y = 130; y < 170; ++y)
+      for (int t = 0; t < 2; ++t) truth.at({225 + t, y}) = CellState::Free;
+  KnowledgeMap map(g, MappingConfig{});
+  const RotatingScanner scanner(scannerPreset("vz400"));
+  BeamTrace trace;
+  for (int k = 0; k < scanner.beamsPerRevolution(); ++k)
+    if (scanner.fire(k, truth, {3.0, 3.0, 0.0}, trace)) map.applyBeam(trace);
+  return {std::move(truth), std::move(map)};
+}
+
+TEST(ClosestFrontier, ClosedRoomScannedOnceHasNoReachableFrontier) {
+  const RoomScan s = scanRoom(false);
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestFrontier(s.map, s.map.geometry().toCell(3.0, 3.0), ws);
+  EXPECT_FALSE(r.found) << "goal " << r.goal.x << "," << r.goal.y << " frontier " << r.frontier.x
+                        << "," << r.frontier.y;
+  EXPECT_GT(r.cells_settled, 1000u);
+}
+
+TEST(ClosestFrontier, RoomWithDoorwayLeadsOutThroughIt) {
+  const RoomScan s = scanRoom(true);
+  DijkstraWorkspace ws;
+  const FrontierSearchResult r = closestFrontier(s.map, s.map.geometry().toCell(3.0, 3.0), ws);
+  ASSERT_TRUE(r.found);
+  // The frontier lies outside the room (beyond the right wall), reached through the doorway.
+  EXPECT_GT(r.frontier.x, 226);
+  bool through_door = false;
+  for (const Cell& c : r.path) {
+    if (c.x == 225 || c.x == 226) through_door = through_door || (c.y >= 130 && c.y < 170);
+    EXPECT_TRUE(plannerTraversable(s.map, s.map.geometry().index(c), true));
+  }
+  EXPECT_TRUE(through_door);
+  EXPECT_GT(r.distance_m, 1.5);
+}
+
+}  // namespace
+}  // namespace exsim
