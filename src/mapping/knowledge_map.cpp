@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "grid/error.h"
@@ -100,12 +101,15 @@ void KnowledgeMap::removeFrontier(std::uint32_t i) {
   frontier_pos_[i] = kNoPos;
 }
 
-inline void KnowledgeMap::setFree(std::size_t i, int x, int y) {
-  CellState* s = states_.data().data();
-  s[i] = CellState::Free;
+inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
+  states_[i] = CellState::Free;
   ++free_count_;
-  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
   if (block_ > 0) --block_unknown_[block_row_of_y_[y] * blocks_x_ + block_of_x_[x]];
+}
+
+inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
+  const CellState* s = states_.data().data();
+  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
   // A new free cell makes its unknown 4-neighbours frontier cells; nothing else changes.
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
   auto touch = [&](std::size_t j) {
@@ -117,6 +121,11 @@ inline void KnowledgeMap::setFree(std::size_t i, int x, int y) {
   if (x + 1 < geometry_.width) touch(i + 1);
   if (y > 0) touch(i - w);
   if (y + 1 < geometry_.height) touch(i + w);
+}
+
+void KnowledgeMap::flushFree() {
+  for (const Pending& p : pending_) fixFrontierAround(p.i, p.x, p.y);
+  pending_.clear();
 }
 
 inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
@@ -154,7 +163,8 @@ void KnowledgeMap::stampObstacle(int x, int y) {
 bool KnowledgeMap::markFree(std::size_t index) {
   if (states_[index] != CellState::Unknown) return false;
   const Cell c = geometry_.cellAt(index);
-  setFree(index, c.x, c.y);
+  setFreeState(index, c.x, c.y);
+  fixFrontierAround(index, c.x, c.y);
   return true;
 }
 
@@ -167,7 +177,16 @@ bool KnowledgeMap::markOccupied(std::size_t index) {
 
 std::size_t KnowledgeMap::applyBeam(const BeamTrace& beam) {
   std::size_t changed = 0;
-  for (std::uint32_t i : beam.free_cells) changed += markFree(i) ? 1 : 0;
+  const CellState* s = states_.data().data();
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  for (std::uint32_t i : beam.free_cells) {
+    if (s[i] != CellState::Unknown) continue;
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    setFreeState(i, x, y);
+    pending_.push_back({i, x, y});
+  }
+  changed += pending_.size();
+  flushFree();
   for (std::uint32_t i : beam.occupied_cells) changed += markOccupied(i) ? 1 : 0;
   return changed;
 }
@@ -201,21 +220,37 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
   const CellState* t = truth.data().data();
   const CellState* s = states_.data().data();
   std::size_t changed = 0;
+  constexpr std::size_t kNoHit = ~std::size_t{0};
+  std::size_t hit_cell = kNoHit;
   const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
-    // Already-known cells cost one byte compare: the steady-state case.
+    // Known cells were read from this same (static) truth, so they answer without reading it:
+    // the steady state costs one byte load per cell.
+    const CellState k = s[i];
+#ifdef EXSIM_VALIDATE
+    if (k != CellState::Unknown && k != t[i]) {
+      throw std::logic_error(
+          "knowledge map: scanBeam with a truth that disagrees with earlier beams");
+    }
+#endif
+    if (k == CellState::Free) return true;
+    if (k == CellState::Occupied) return false;
     if (t[i] == CellState::Occupied) {
-      if (s[i] == CellState::Unknown && !(step < near && tooNear(x, y))) {
-        setOccupied(i, x, y);
-        ++changed;
-      }
+      if (!(step < near && tooNear(x, y))) hit_cell = i;
       return false;
     }
-    if (s[i] == CellState::Unknown && !(step < near && tooNear(x, y))) {
-      setFree(i, x, y);
-      ++changed;
+    if (!(step < near && tooNear(x, y))) {
+      setFreeState(i, x, y);
+      pending_.push_back({static_cast<std::uint32_t>(i), x, y});
     }
     return true;
   });
+  // Same order as applyBeam: free cells (states, then frontier), then the hit.
+  changed += pending_.size();
+  flushFree();
+  if (hit_cell != kNoHit) {
+    setOccupied(hit_cell, r.last.x, r.last.y);
+    ++changed;
+  }
   res.changed = changed;
   res.visited = static_cast<std::size_t>(r.steps);
   if (r.end == WalkEnd::Stopped) {

@@ -63,7 +63,8 @@ class KnowledgeMap {
   /// Applies a traced beam; returns the number of cells that changed.
   std::size_t applyBeam(const BeamTrace& beam);
   /// Traces and applies one beam in a single pass (the fast path; same result as
-  /// traceBeam/traceDivergentBeam followed by applyBeam).
+  /// traceBeam/traceDivergentBeam followed by applyBeam). Known cells are trusted instead of
+  /// the truth, so 'truth' must be the map every earlier beam saw.
   BeamResult scanBeam(const TruthMap& truth, Vec2 origin, double angle,
                       const ScannerConfig& config);
   /// Marks one cell; returns true if it changed (a known cell never changes).
@@ -119,7 +120,11 @@ class KnowledgeMap {
     int half;
   };
 
-  void setFree(std::size_t i, int x, int y);
+  // Free cells are marked in two passes: states first (setFreeState) for the whole beam, then
+  // the frontier (fixFrontierAround), so cells along the beam are never added and removed again.
+  void setFreeState(std::size_t i, int x, int y);
+  void fixFrontierAround(std::size_t i, int x, int y);
+  void flushFree();
   void setOccupied(std::size_t i, int x, int y);
   void addFrontier(std::uint32_t i);
   void removeFrontier(std::uint32_t i);
@@ -150,6 +155,11 @@ class KnowledgeMap {
   std::size_t occupied_count_ = 0;
   std::uint64_t blocked_version_ = 0;
   BeamTrace scratch_;
+  struct Pending {
+    std::uint32_t i;
+    int x, y;
+  };
+  std::vector<Pending> pending_;
 };
 
 }  // namespace exsim

@@ -29,69 +29,79 @@ struct WalkResult {
   int steps = 0;
 };
 
-/// Walks the integer Bresenham line from 'a' to 'b' (both cells; 'b' may lie outside the grid),
-/// calling visit(flat_index, x, y, step) for each cell inside the grid in order, step 0 = 'a'.
-/// The walk stops when visit returns false, after 'b', or before the first cell outside the
-/// grid. Ties (the exact line passes midway between two minor-axis cells) round towards 'a'.
-template <class Visit>
-inline WalkResult walkGridLine(const GridGeometry& g, Cell a, Cell b, Visit&& visit) {
+namespace detail {
+
+// The Bresenham loop for one major axis, so that the hot loop carries no axis test.
+template <bool XMajor, class Visit>
+inline WalkResult walkMajor(const GridGeometry& g, Cell a, Cell b, Visit& visit) {
   WalkResult res;
-  if (!g.contains(a)) return res;
   const int dx = b.x - a.x;
   const int dy = b.y - a.y;
-  const int adx = std::abs(dx);
-  const int ady = std::abs(dy);
   const int sx = dx >= 0 ? 1 : -1;
   const int sy = dy >= 0 ? 1 : -1;
-  const std::ptrdiff_t w = g.width;
-  const bool x_major = adx >= ady;
-  const long long dmaj = x_major ? adx : ady;
-  const long long dmin = x_major ? ady : adx;
+  const long long dmaj = XMajor ? std::abs(dx) : std::abs(dy);
+  const long long dmin = XMajor ? std::abs(dy) : std::abs(dx);
+  const int smaj = XMajor ? sx : sy;
+  const int smin = XMajor ? sy : sx;
   // Steps the major axis can take before it leaves the grid: checked once, not per cell.
-  long long n = dmaj;
-  long long room;
-  if (x_major) {
-    room = sx > 0 ? (g.width - 1 - a.x) : a.x;
-  } else {
-    room = sy > 0 ? (g.height - 1 - a.y) : a.y;
-  }
-  const bool clipped = room < n;
-  if (clipped) n = room;
-  const std::ptrdiff_t step_maj = x_major ? sx : sy * w;
-  const std::ptrdiff_t step_min = x_major ? sy * w : sx;
-  const int min_lo = 0;
-  const int min_hi = x_major ? g.height : g.width;
-  const int min_dir = x_major ? sy : sx;
-  int maj = x_major ? a.x : a.y;
-  int min = x_major ? a.y : a.x;
+  const int maj0 = XMajor ? a.x : a.y;
+  const int maj_size = XMajor ? g.width : g.height;
+  const long long room = smaj > 0 ? (maj_size - 1 - maj0) : maj0;
+  const bool clipped = room < dmaj;
+  const long long n = clipped ? room : dmaj;
+  const std::ptrdiff_t w = g.width;
+  const std::ptrdiff_t step_maj = XMajor ? sx : sy * w;
+  const std::ptrdiff_t step_min = XMajor ? sy * w : sx;
+  const int min_size = XMajor ? g.height : g.width;
+  int maj = maj0;
+  int mn = XMajor ? a.y : a.x;
   std::ptrdiff_t idx = static_cast<std::ptrdiff_t>(g.index(a));
   long long e = 2 * dmin - dmaj;
+  const long long e_up = 2 * dmin;
+  const long long e_down = 2 * dmaj;
   for (long long i = 0;; ++i) {
-    const int cx = x_major ? maj : min;
-    const int cy = x_major ? min : maj;
-    res.last = {cx, cy};
-    res.steps = static_cast<int>(i) + 1;
-    if (!visit(static_cast<std::size_t>(idx), cx, cy, static_cast<int>(i))) {
+    if (!visit(static_cast<std::size_t>(idx), XMajor ? maj : mn, XMajor ? mn : maj,
+               static_cast<int>(i))) {
       res.end = WalkEnd::Stopped;
+      res.last = XMajor ? Cell{maj, mn} : Cell{mn, maj};
+      res.steps = static_cast<int>(i) + 1;
       return res;
     }
-    if (i == n) break;
+    if (i == n) {
+      res.end = clipped ? WalkEnd::LeftGrid : WalkEnd::Reached;
+      res.last = XMajor ? Cell{maj, mn} : Cell{mn, maj};
+      res.steps = static_cast<int>(i) + 1;
+      return res;
+    }
     if (e > 0) {
-      min += min_dir;
       // Only a minor-axis step can leave the grid sideways.
-      if (min < min_lo || min >= min_hi) {
+      if (static_cast<unsigned>(mn + smin) >= static_cast<unsigned>(min_size)) {
         res.end = WalkEnd::LeftGrid;
+        res.last = XMajor ? Cell{maj, mn} : Cell{mn, maj};
+        res.steps = static_cast<int>(i) + 1;
         return res;
       }
+      mn += smin;
       idx += step_min;
-      e -= 2 * dmaj;
+      e -= e_down;
     }
-    e += 2 * dmin;
-    maj += x_major ? sx : sy;
+    e += e_up;
+    maj += smaj;
     idx += step_maj;
   }
-  res.end = clipped ? WalkEnd::LeftGrid : WalkEnd::Reached;
-  return res;
+}
+
+}  // namespace detail
+
+/// Walks the integer Bresenham line from 'a' to 'b' (both cells; 'b' may lie outside the grid),
+/// calling visit(flat_index, x, y, step) -> bool for each cell inside the grid in order, step 0
+/// = 'a'. The walk stops when visit returns false, after 'b', or before the first cell outside
+/// the grid. Ties (the exact line passes midway between two minor-axis cells) round towards 'a'.
+template <class Visit>
+inline WalkResult walkGridLine(const GridGeometry& g, Cell a, Cell b, Visit&& visit) {
+  if (!g.contains(a)) return WalkResult{};
+  if (std::abs(b.x - a.x) >= std::abs(b.y - a.y)) return detail::walkMajor<true>(g, a, b, visit);
+  return detail::walkMajor<false>(g, a, b, visit);
 }
 
 /// The cell a beam from 'origin' at world 'angle' reaches at 'range_m' (it may lie outside).

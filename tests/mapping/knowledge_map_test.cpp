@@ -142,3 +142,121 @@ TEST(KnowledgeMapProperty, IncrementalEqualsRecomputed) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+TEST(KnowledgeMapScanBeam, SameAsTraceThenApply) {
+  std::mt19937_64 rng(777);
+  const TruthMap truth = randomRectangles(rng, 150, 150, 30);
+  for (const char* preset : {"vz400", "lms200"}) {
+    ScannerConfig sc = scannerPreset(preset);
+    sc.max_range_m = 1.0;
+    sc.min_range_m = 0.03;
+    MappingConfig mc;
+    mc.robot_radius_m = 0.05;
+    mc.frontier.min_unknown_block_m = 0.1;
+    KnowledgeMap a(truth.geometry(), mc), b(truth.geometry(), mc);
+    BeamTrace trace;
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 o{0.1 + 1.3 * uniform01(rng), 0.1 + 1.3 * uniform01(rng)};
+      if (truth.at(truth.geometry().toCell(o)) == CellState::Occupied) continue;
+      const double ang = 6.283185307179586 * uniform01(rng);
+      const BeamResult r = a.scanBeam(truth, o, ang, sc);
+      traceDivergentBeam(truth, o, ang, sc, trace);
+      ASSERT_EQ(r.changed, b.applyBeam(trace));
+      ASSERT_EQ(r.hit, trace.hit);
+      ASSERT_NEAR(r.end.x, trace.end.x, 1e-12);
+      ASSERT_NEAR(r.end.y, trace.end.y, 1e-12);
+    }
+    EXPECT_EQ(a.states(), b.states());
+    EXPECT_EQ(a.frontierCells(), b.frontierCells());  // same order, too
+    EXPECT_EQ(a.blockedVersion(), b.blockedVersion());
+    EXPECT_GT(a.blockedVersion(), 0u);
+    expectConsistent(a);
+  }
+}
+
+TEST(KnowledgeMapCSpace, DiscIsCellCentreDistance) {
+  // r = 0.03 m at 1 cm: R^2 = 9 cells; (3,0) is inside, (2,3) (13) and (3,1) (10) are not.
+  GridGeometry g;
+  g.width = 20;
+  g.height = 20;
+  MappingConfig mc;
+  mc.robot_radius_m = 0.03;
+  KnowledgeMap m(g, mc);
+  EXPECT_EQ(m.radiusSquaredCells(), 9);
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) m.markFree(g.index({x, y}));
+  EXPECT_EQ(m.blockedVersion(), 0u);
+  EXPECT_TRUE(m.isTraversable(g.index({5, 5})));
+  // markFree on a known cell changes nothing.
+  EXPECT_FALSE(m.markFree(g.index({5, 5})));
+  EXPECT_FALSE(m.markOccupied(g.index({5, 5})));
+  GridGeometry g2 = g;
+  KnowledgeMap k(g2, mc);
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x)
+      if (!(x == 10 && (y == 10 || y == 11))) k.markFree(g.index({x, y}));
+  const std::uint64_t v0 = k.blockedVersion();
+  EXPECT_TRUE(k.markOccupied(g.index({10, 10})));
+  EXPECT_EQ(k.blockedVersion(), v0 + 1);
+  int blocked = 0;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) blocked += k.isTraversable(g.index({x, y})) ? 0 : 1;
+  // Cells with dx^2 + dy^2 <= 9: 29 of them (1 + 4*3 on the axes, 4*4 off-axis
+  // (1,1)(1,2)(2,1)(2,2)).
+  EXPECT_EQ(blocked, 29);
+  EXPECT_FALSE(k.isTraversable(g.index({13, 10})));
+  EXPECT_TRUE(k.isTraversable(g.index({14, 10})));
+  EXPECT_TRUE(k.isTraversable(g.index({13, 11})));
+  EXPECT_TRUE(k.isTraversable(g.index({12, 13})));
+  EXPECT_EQ(k.obstaclesWithinRadius(g.index({12, 12})), 1);
+  EXPECT_EQ(k.freeCount(), 398u);
+  EXPECT_EQ(k.occupiedCount(), 1u);
+  // (10,11) unknown -> occupied: (10,14) was traversable and is not any more.
+  EXPECT_TRUE(k.markOccupied(g.index({10, 11})));
+  EXPECT_EQ(k.blockedVersion(), v0 + 2);
+  EXPECT_FALSE(k.isTraversable(g.index({10, 14})));
+  EXPECT_EQ(k.obstaclesWithinRadius(g.index({10, 12})), 2);
+}
+
+TEST(KnowledgeMapCSpace, NearestTraversable) {
+  GridGeometry g;
+  g.width = 30;
+  g.height = 30;
+  MappingConfig mc;
+  mc.robot_radius_m = 0.02;
+  KnowledgeMap m(g, mc);
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 10), (Cell{-1, -1}));
+  m.markFree(g.index({9, 5}));
+  m.markFree(g.index({5, 1}));  // same distance 4 as (9,5); lower index wins
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 10), (Cell{5, 1}));
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 3), (Cell{-1, -1}));
+  m.markFree(g.index({7, 7}));  // distance^2 8 < 16
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 10), (Cell{7, 7}));
+  m.markOccupied(g.index({8, 8}));  // (7,7) is within 0.02 m (2 cells) of it now
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 10), (Cell{5, 1}));
+  m.markFree(g.index({5, 5}));
+  EXPECT_EQ(m.nearestTraversable({5, 5}, 0), (Cell{5, 5}));
+}
+
+TEST(KnowledgeMapFrontier, SingleCellAndBorders) {
+  GridGeometry g;
+  g.width = 5;
+  g.height = 4;
+  KnowledgeMap m(g, MappingConfig{});
+  m.markFree(g.index({0, 0}));
+  std::vector<std::uint32_t> f = m.frontierCells();
+  std::sort(f.begin(), f.end());
+  EXPECT_EQ(f, (std::vector<std::uint32_t>{1, 5}));  // (1,0) and (0,1); nothing outside
+  m.markOccupied(1);
+  EXPECT_EQ(m.frontierCells(), (std::vector<std::uint32_t>{5}));
+  m.markFree(5);
+  f = m.frontierCells();
+  std::sort(f.begin(), f.end());
+  EXPECT_EQ(f, (std::vector<std::uint32_t>{6, 10}));
+}
+
+}  // namespace
+}  // namespace exsim
