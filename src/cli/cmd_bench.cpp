@@ -1,8 +1,80 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
 #include "cli/commands.h"
+#include "experiment/experiment.h"
+#include "grid/error.h"
 
 namespace exsim::cli {
 
-// Placeholder until this command group lands.
-void addBenchCommands(CLI::App& /*app*/) {}
+namespace {
+
+std::string clock(double s) {
+  char buf[32];
+  const int t = static_cast<int>(s + 0.5);
+  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+}  // namespace
+
+void addBenchCommands(CLI::App& app) {
+  struct Args {
+    std::string file, out;
+    int jobs = 0;
+    bool resume = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Run an experiment: maps x random starts x strategies, in parallel");
+  bench->add_option("FILE", a->file, "Experiment YAML (maps, starts, seed, strategies, ...)")
+      ->required();
+  bench->add_option("--jobs,-j", a->jobs, "Worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  bench->add_option("--out", a->out, "Output directory (default: results/<file stem>)");
+  bench->add_flag("--resume", a->resume,
+                  "Skip runs already finished in --out (after an interrupted bench)");
+  bench->callback([a] {
+    const ExperimentSpec spec = loadExperiment(a->file);
+    const std::string out =
+        a->out.empty() ? "results/" + std::filesystem::path(a->file).stem().string() : a->out;
+    BenchOptions options;
+    options.jobs = a->jobs;
+    options.resume = a->resume;
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    options.on_progress = [tty, t0](std::size_t done, std::size_t total,
+                                    const ExperimentRecord& rec) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double eta =
+          done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
+      if (tty) {
+        const int width = 30;
+        const int filled =
+            static_cast<int>(width * static_cast<double>(done) / static_cast<double>(total));
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu  elapsed %s  ETA %s ",
+                     std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                     done, total, clock(elapsed).c_str(), clock(eta).c_str());
+        if (done == total) std::fprintf(stderr, "\n");
+      } else {
+        std::fprintf(stderr,
+                     "run %zu/%zu done: %s %s start %d %s (%.1f s wall), elapsed %s, ETA %s\n",
+                     done, total, rec.run.map.c_str(), rec.run.strategy.c_str(),
+                     rec.run.start_index, runStatusName(rec.result.status),
+                     rec.result.metrics.wall_s, clock(elapsed).c_str(), clock(eta).c_str());
+      }
+      std::fflush(stderr);
+    };
+    const auto records = runExperiment(spec, out, options);
+    std::cout << summaryTable(summarize(spec, records));
+    std::cout << "exsim: wrote " << out << "/runs.csv and " << out << "/summary.csv\n";
+  });
+}
 
 }  // namespace exsim::cli

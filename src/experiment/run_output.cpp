@@ -1,0 +1,155 @@
+#include "experiment/run_output.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "grid/error.h"
+#include "strategy/strategy.h"
+
+namespace exsim {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  if (target.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+  }
+  // The temporary name is unique per process and thread, so parallel writers never collide.
+  std::ostringstream tmpname;
+  tmpname << path << ".tmp." << ::getpid() << "."
+          << std::hash<std::thread::id>{}(std::this_thread::get_id());
+  const std::string tmp = tmpname.str();
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot open for writing");
+    out << content;
+    out.flush();
+    if (!out) throw InputError(path + ": write failed");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(path + ": cannot rename the temporary file into place");
+  }
+}
+
+namespace {
+
+nlohmann::ordered_json resultObject(const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  nlohmann::ordered_json j;
+  j["map"] = r.map;
+  j["strategy"] = r.strategy;
+  j["seed"] = r.has_seed ? nlohmann::ordered_json(r.seed) : nlohmann::ordered_json(nullptr);
+  j["start"] = {{"x", r.start.x}, {"y", r.start.y}, {"theta", r.start.theta}};
+  j["status"] = runStatusName(r.status);
+  j["path_length_m"] = m.path_length_m;
+  j["exploration_time_s"] = m.exploration_time_s;
+  j["explored_area_m2"] = m.explored_area_m2;
+  j["coverage"] = m.coverage;
+  j["stops"] = m.stops;
+  j["replans"] = m.replans;
+  nlohmann::ordered_json reasons;
+  for (int i = 0; i < kReplanReasonCount; ++i)
+    reasons[replanReasonName(static_cast<ReplanReason>(i))] = m.replans_by_reason[i];
+  j["replans_by_reason"] = reasons;
+  j["fallbacks"] = m.fallbacks;
+  j["contacts"] = m.contacts;
+  j["time_stopped_s"] = m.time_stopped_s;
+  j["time_driving_s"] = m.time_driving_s;
+  j["time_turning_s"] = m.time_turning_s;
+  j["max_wheel_speed_mps"] = m.max_wheel_speed_mps;
+  j["beams"] = m.beams;
+  j["planning_wall_s"] = m.planning_wall_s;
+  j["wall_s"] = m.wall_s;
+  j["real_time_factor"] = m.wall_s > 0 ? m.exploration_time_s / m.wall_s : 0.0;
+  return j;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string runResultJson(const RunResult& result, const SimConfig* config, int indent) {
+  nlohmann::ordered_json j = resultObject(result);
+  if (config) {
+    nlohmann::ordered_json c;
+    for (const auto& [k, v] : configEntries(*config)) c[k] = v;
+    j["config"] = c;
+  }
+  return j.dump(indent);
+}
+
+void writeRunDirectory(const std::string& dir, const RunResult& r, const SimConfig& config) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
+  std::ostringstream traj;
+  traj << "t,x,y,theta,v_l,v_r,mode\n";
+  for (const auto& s : r.trajectory) {
+    traj << num(s.t) << ',' << num(s.pose.x) << ',' << num(s.pose.y) << ',' << num(s.pose.theta)
+         << ',' << num(s.v_left) << ',' << num(s.v_right) << ',' << robotModeName(s.mode) << '\n';
+  }
+  writeFileAtomically(dir + "/trajectory.csv", traj.str());
+  std::ostringstream tl;
+  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells\n";
+  for (const auto& s : r.timeline) {
+    tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
+       << num(s.coverage) << ',' << s.frontier_cells << '\n';
+  }
+  writeFileAtomically(dir + "/timeline.csv", tl.str());
+  std::ostringstream ev;
+  ev << "t,kind,detail\n";
+  for (const auto& e : r.events) ev << num(e.t) << ',' << e.kind << ",\"" << e.detail << "\"\n";
+  writeFileAtomically(dir + "/events.csv", ev.str());
+  writeFileAtomically(dir + "/run.json", runResultJson(r, &config) + "\n");
+}
+
+RunSpec readRunSpec(const std::string& run_dir) {
+  const std::string path = run_dir + "/run.json";
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot open (is this a run directory written by exsim run --out?)");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": invalid JSON: " + e.what());
+  }
+  RunSpec spec;
+  try {
+    spec.map = j.at("map").get<std::string>();
+    spec.strategy = j.at("strategy").get<std::string>();
+    spec.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(),
+                  j.at("start").at("theta").get<double>()};
+    if (!j.at("seed").is_null()) {
+      spec.seed = j.at("seed").get<std::uint64_t>();
+      spec.has_seed = true;
+    }
+    const auto& c = j.at("config");
+    if (c.contains("scanner.preset"))
+      applySetting(spec.config, "scanner.preset", c["scanner.preset"].get<std::string>());
+    for (const auto& [k, v] : c.items()) {
+      if (k != "scanner.preset") applySetting(spec.config, k, v.get<std::string>(), path);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": missing or mistyped field: " + e.what());
+  }
+  return spec;
+}
+
+}  // namespace exsim

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid/cell.h"
+
+namespace exsim {
+
+/// How a run ended.
+enum class RunStatus { Running, Complete, Timeout, Stuck, Finished };
+
+/// "running", "complete", "timeout", "stuck", "finished" (an operator ended it).
+const char* runStatusName(RunStatus status);
+
+/// What the robot does during a tick; the time in each is reported.
+enum class RobotMode { Stopped, Driving, Turning };
+
+/// "stopped", "driving", "turning".
+const char* robotModeName(RobotMode mode);
+
+/// Replan reasons, indexed by ReplanReason.
+inline constexpr int kReplanReasonCount = 7;
+
+/// The numbers a run reports (SPEC 8).
+struct RunMetrics {
+  /// Integrated motion of the axle midpoint. [Units: m]
+  double path_length_m = 0.0;
+  /// Simulated time at the end of the run. [Units: s]
+  double exploration_time_s = 0.0;
+  /// Known free area. [Units: m^2]
+  double explored_area_m2 = 0.0;
+  /// Known free cells over the free cells of the truth component holding the start.
+  double coverage = 0.0;
+  /// Stop-and-scan halts at goals (the initial scan is not counted).
+  int stops = 0;
+  /// Plans made, in total and per reason (index: ReplanReason).
+  int replans = 0;
+  std::array<int, kReplanReasonCount> replans_by_reason{};
+  /// Times the path follower fell back to turning on the spot.
+  int fallbacks = 0;
+  /// Ticks in which the robot touched the truth and was stopped.
+  int contacts = 0;
+  /// Time stopped (scanning or waiting), driving, turning on the spot. [Units: s]
+  double time_stopped_s = 0.0;
+  double time_driving_s = 0.0;
+  double time_turning_s = 0.0;
+  /// Largest |wheel speed| commanded. [Units: m/s]
+  double max_wheel_speed_mps = 0.0;
+  /// Wall time spent planning, and in the whole run (not deterministic). [Units: s]
+  double planning_wall_s = 0.0;
+  double wall_s = 0.0;
+  /// Beams fired.
+  std::int64_t beams = 0;
+};
+
+/// One row of trajectory.csv.
+struct TrajectorySample {
+  double t = 0.0;
+  Pose2 pose;
+  double v_left = 0.0, v_right = 0.0;
+  RobotMode mode = RobotMode::Stopped;
+};
+
+/// One row of timeline.csv.
+struct TimelineSample {
+  double t = 0.0;
+  double path_length_m = 0.0;
+  double explored_area_m2 = 0.0;
+  double coverage = 0.0;
+  std::size_t frontier_cells = 0;
+};
+
+/// One row of events.csv.
+struct RunEvent {
+  double t = 0.0;
+  /// "scan_start", "scan_end", "stop", "replan", "fallback", "contact", "end".
+  std::string kind;
+  std::string detail;
+};
+
+/// Everything a finished run hands back.
+struct RunResult {
+  std::string map;
+  std::string strategy;
+  std::uint64_t seed = 0;
+  bool has_seed = false;
+  Pose2 start;
+  RunStatus status = RunStatus::Running;
+  RunMetrics metrics;
+  std::vector<TrajectorySample> trajectory;
+  std::vector<TimelineSample> timeline;
+  std::vector<RunEvent> events;
+};
+
+}  // namespace exsim

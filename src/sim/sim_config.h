@@ -1,0 +1,79 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grid/parameter.h"
+#include "mapping/knowledge_map.h"
+#include "planning/frontier_search.h"
+#include "planning/path_smoothing.h"
+#include "robot/robot_config.h"
+#include "sensor/scanner.h"
+
+namespace exsim {
+
+/// Limits and bookkeeping of one run.
+struct RunLimits {
+  /// A run still exploring at this simulated time ends with status "timeout". [Limit: > 0] [Units:
+  /// s]
+  double time_limit_s = 3600.0;
+  /// A run that neither learns a new cell nor moves 0.25 m for this long ends "stuck". [Limit: > 0]
+  /// [Units: s]
+  double stuck_time_s = 120.0;
+  /// Period of the timeline samples (coverage over time). [Limit: > 0] [Units: s]
+  double timeline_period_s = 1.0;
+};
+
+/// How a map file is turned into the simulated world.
+struct MapOptions {
+  /// Simulation resolution; 0 keeps the map's own. [Limit: >= 0] [Units: m]
+  double resolution_m = 0.0;
+  /// What unknown input pixels become: "occupied" (default) or "free".
+  std::string unknown_as = "occupied";
+};
+
+/// Everything a run is configured by. Defaults alone give a working run (the paper's setup).
+struct SimConfig {
+  RobotConfig robot;
+  ControllerConfig controller;
+  ScannerConfig scanner;
+  FrontierConfig frontier;
+  FrontierSearchConfig search;
+  SmoothingConfig smoothing;
+  /// Extra clearance added to the robot radius for the C-space, so following errors of a
+  /// few centimetres do not become contacts. [Limit: >= 0] [Units: m]
+  double clearance_margin_m = 0.03;
+  RunLimits limits;
+  MapOptions map;
+
+  /// The knowledge-map settings that follow from this config.
+  MappingConfig mapping() const;
+  /// Throws InputError if fields contradict each other (e.g. cruise speed above V_m / 2).
+  void validate() const;
+};
+
+/// Every settable key of 'config', pointing into it ("robot.max_wheel_speed_mps", ...).
+ParameterList describeParameters(SimConfig& config);
+
+/// Applies one "key=value" (as given to --set); "scanner.preset" first resets the scanner to
+/// that preset. Throws InputError naming the key and what was expected.
+void applySetting(SimConfig& config, const std::string& key, const std::string& value,
+                  const std::string& where = "");
+/// Applies "key=value" strings in order.
+void applySettings(SimConfig& config, const std::vector<std::string>& key_values);
+
+/// Reads a YAML config file (nested maps: "robot: {max_wheel_speed_mps: 1.0}") into 'config';
+/// unknown keys and bad values are errors naming the file, line and key.
+void loadConfigFile(SimConfig& config, const std::string& path);
+/// Applies every scalar in a YAML text's nested maps, keys flattened with dots. 'where' names
+/// the source in errors. Keys listed in 'ignore_top' (top-level) are skipped.
+void loadConfigYaml(SimConfig& config, const std::string& yaml_text, const std::string& where,
+                    const std::vector<std::string>& ignore_top = {});
+
+/// The effective configuration as flattened key/value pairs, in a stable order.
+std::vector<std::pair<std::string, std::string>> configEntries(const SimConfig& config);
+/// The effective configuration as YAML, readable by loadConfigFile (comments give the docs).
+std::string configToYaml(const SimConfig& config);
+
+}  // namespace exsim

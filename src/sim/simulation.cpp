@@ -1,0 +1,362 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "grid/error.h"
+#include "grid/map_io.h"
+#include "planning/path_smoothing.h"
+#include "robot/contact.h"
+#include "robot/diff_drive.h"
+#include "robot/path_follower.h"
+
+namespace exsim {
+
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running:
+      return "running";
+    case RunStatus::Complete:
+      return "complete";
+    case RunStatus::Timeout:
+      return "timeout";
+    case RunStatus::Stuck:
+      return "stuck";
+    case RunStatus::Finished:
+      return "finished";
+  }
+  return "unknown";
+}
+
+const char* robotModeName(RobotMode m) {
+  switch (m) {
+    case RobotMode::Stopped:
+      return "stopped";
+    case RobotMode::Driving:
+      return "driving";
+    case RobotMode::Turning:
+      return "turning";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+std::string fmt(const char* f, double a, double b = 0.0) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+}  // namespace
+
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options) {
+  MapLoadOptions lo;
+  lo.resolution_m = options.resolution_m;
+  lo.unknown_as = options.unknown_as == "free" ? UnknownAs::Free : UnknownAs::Occupied;
+  LoadedMap m = loadMap(name_or_path, lo);
+  return World::prepare(m.name, m.source, std::move(m.truth));
+}
+
+Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& config,
+                       std::unique_ptr<Strategy> strategy, Pose2 start, RecordOptions record)
+    : world_(std::move(world)),
+      config_(config),
+      strategy_(std::move(strategy)),
+      record_(record),
+      scanner_(config.scanner),
+      knowledge_(world_->truth.geometry(), config.mapping()),
+      follower_(config.robot, config.controller),
+      start_(start),
+      pose_(start) {
+  config_.validate();
+  const GridGeometry& g = world_->truth.geometry();
+  const Cell sc = g.toCell(start.x, start.y);
+  if (!g.contains(sc) || world_->truth.at(sc) != CellState::Free) {
+    throw InputError(fmt("start (%.3f, %.3f) is not in a free cell of the map", start.x, start.y));
+  }
+  if (discOverlapsOccupied(world_->truth, {start.x, start.y}, config_.robot.radius_m)) {
+    throw InputError(fmt("start (%.3f, %.3f) is too close to an obstacle for the robot's radius",
+                         start.x, start.y));
+  }
+  dt_ = scanner_.beamPeriod();
+  start_component_ = world_->component.at(sc);
+  start_component_size_ = world_->component_size[static_cast<std::size_t>(start_component_)];
+  progress_anchor_ = {start.x, start.y};
+  if (record_.trajectory_decimation < 1) record_.trajectory_decimation = 1;
+  // Every strategy begins with a stationary full revolution.
+  startScan(false);
+}
+
+void Simulation::startScan(bool is_stop) {
+  scan_beams_left_ = scanner_.beamsPerRevolution();
+  has_goal_ = false;
+  path_ = ReferencePath();
+  if (is_stop) {
+    ++metrics_.stops;
+    events_.push_back({time_s_, "stop", fmt("x=%.3f y=%.3f", pose_.x, pose_.y)});
+  }
+  events_.push_back({time_s_, "scan_start", is_stop ? "at goal" : "initial"});
+}
+
+void Simulation::setManualCommand(double forward_mps, double turn_rate_rps) {
+  manual_forward_ = forward_mps;
+  manual_turn_ = turn_rate_rps;
+}
+
+void Simulation::finishManual() {
+  manual_finish_ = true;
+}
+
+void Simulation::end(RunStatus status) {
+  status_ = status;
+  metrics_.exploration_time_s = time_s_;
+  metrics_.coverage = coverage();
+  metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
+                              std::pow(world_->truth.geometry().resolution, 2);
+  metrics_.fallbacks = follower_.stats().fallbacks;
+  events_.push_back({time_s_, "end", runStatusName(status)});
+  recordTimeline();
+}
+
+double Simulation::coverage() const {
+  return start_component_size_ == 0 ? 0.0
+                                    : static_cast<double>(known_free_in_component_) /
+                                          static_cast<double>(start_component_size_);
+}
+
+void Simulation::recordTimeline() {
+  TimelineSample s;
+  s.t = time_s_;
+  s.path_length_m = metrics_.path_length_m;
+  s.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
+                       std::pow(world_->truth.geometry().resolution, 2);
+  s.coverage = coverage();
+  s.frontier_cells = knowledge_.frontierCells().size();
+  timeline_.push_back(s);
+}
+
+void Simulation::plan(ReplanReason reason) {
+  const auto t0 = Clock::now();
+  ++metrics_.replans;
+  ++metrics_.replans_by_reason[static_cast<std::size_t>(reason)];
+  const GridGeometry& g = knowledge_.geometry();
+  last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search);
+  const FrontierSearchResult& r = last_plan_;
+  has_goal_ = false;
+  path_ = ReferencePath();
+  grid_path_.clear();
+  if (r.found) {
+    has_goal_ = true;
+    goal_ = r.goal;
+    goal_frontier_ = r.frontier;
+    grid_path_ = r.path;
+    path_ = smoothPath(
+                r.path, g, [this, &g](Cell c) { return knowledge_.isTraversable(g.index(c)); },
+                config_.smoothing)
+                .path;
+    if (path_.empty()) {
+      // A one-cell path: the robot is at its goal already; aim at the goal cell's centre.
+      const Vec2 c = g.cellCenter(r.goal);
+      path_.lineTo({pose_.x, pose_.y}, c);
+    }
+    follower_.setPath(path_, pose_);
+    checked_blocked_version_ = knowledge_.blockedVersion();
+    events_.push_back({time_s_, "replan",
+                       std::string(replanReasonName(reason)) +
+                           fmt(" goal=%.3f,%.3f", g.cellCenter(r.goal).x, g.cellCenter(r.goal).y)});
+  } else if (r.status == FrontierSearchStatus::NoReachableFrontier) {
+    // No valid frontier is reachable: exploration is complete.
+    events_.push_back({time_s_, "replan",
+                       std::string(replanReasonName(reason)) + " no reachable valid frontier"});
+    metrics_.planning_wall_s += seconds(Clock::now() - t0);
+    follower_.clearPath();
+    end(RunStatus::Complete);
+    return;
+  } else {
+    events_.push_back(
+        {time_s_, "replan", std::string(replanReasonName(reason)) + " robot not in C-space"});
+  }
+  metrics_.planning_wall_s += seconds(Clock::now() - t0);
+}
+
+bool Simulation::pathBlocked() {
+  if (!has_goal_ || knowledge_.blockedVersion() == checked_blocked_version_) return false;
+  checked_blocked_version_ = knowledge_.blockedVersion();
+  // Only the part still ahead matters; sampled at the grid resolution.
+  const GridGeometry& g = knowledge_.geometry();
+  const double step = g.resolution * 0.5;
+  for (double s = follower_.abscissa(); s <= path_.length(); s += step) {
+    const Vec2 p = path_.sample(s).position;
+    const Cell c = g.toCell(p.x, p.y);
+    if (!g.contains(c) || !knowledge_.isTraversable(g.index(c))) return true;
+  }
+  return false;
+}
+
+bool Simulation::step() {
+  if (status_ != RunStatus::Running) return false;
+  const auto wall0 = Clock::now();
+  const GridGeometry& g = knowledge_.geometry();
+
+  // 1. Scan: one beam, then the map, frontiers and C-space.
+  beam_.clear();
+  if (scanner_.fire(beam_index_, world_->truth, pose_, beam_)) {
+    ++metrics_.beams;
+    for (const std::uint32_t i : beam_.free_cells) {
+      if (knowledge_.state(i) == CellState::Unknown && world_->component[i] == start_component_)
+        ++known_free_in_component_;
+    }
+    if (knowledge_.applyBeam(beam_) > 0) last_progress_s_ = time_s_;
+  }
+  ++beam_index_;
+  if (scan_beams_left_ > 0 && --scan_beams_left_ == 0) {
+    scan_finished_event_ = true;
+    events_.push_back({time_s_, "scan_end", ""});
+  }
+
+#ifdef EXSIM_VALIDATE
+  for (const std::uint32_t i : beam_.free_cells) {
+    if (world_->truth[i] != CellState::Free)
+      throw std::logic_error("validation: a known-free cell is occupied in the truth");
+  }
+#endif
+
+  // 2. Decide.
+  if (strategy_->manual()) {
+    if (manual_finish_) {
+      end(RunStatus::Finished);
+      return false;
+    }
+  } else if (scan_beams_left_ == 0) {
+    StrategyEvents ev;
+    ev.scan_finished = scan_finished_event_;
+    ev.goal_reached = goal_reached_event_;
+    ev.contact = contact_event_;
+    ev.follow_failed = follow_failed_event_;
+    ev.path_blocked = pathBlocked();
+    ev.goal_explored = has_goal_ && !knowledge_.isValidFrontier(g.index(goal_frontier_));
+    ev.idle = !has_goal_ && !ev.scan_finished && !ev.goal_reached;
+    const StrategyAction action = strategy_->decide({knowledge_, pose_, time_s_, ev});
+    if (action == StrategyAction::Replan) {
+      const ReplanReason reason =
+          initial_scan_ ? ReplanReason::Initial : strategy_->replanReason(ev);
+      initial_scan_ = false;
+      plan(reason);
+      if (status_ != RunStatus::Running) {
+        metrics_.wall_s += seconds(Clock::now() - wall0);
+        return false;
+      }
+    } else if (action == StrategyAction::StopAndScan) {
+      startScan(true);
+    }
+    scan_finished_event_ = goal_reached_event_ = contact_event_ = follow_failed_event_ = false;
+  }
+
+  // 3. Control.
+  WheelSpeeds wheels{0.0, 0.0};
+  RobotMode mode = RobotMode::Stopped;
+  if (strategy_->manual()) {
+    wheels = twistToWheels({manual_forward_, manual_turn_}, config_.robot.half_axle_m);
+    mode =
+        std::abs(wheels.left + wheels.right) < 1e-9 && std::abs(wheels.left - wheels.right) > 1e-9
+            ? RobotMode::Turning
+            : (std::abs(wheels.left) + std::abs(wheels.right) > 1e-9 ? RobotMode::Driving
+                                                                     : RobotMode::Stopped);
+  } else if (scan_beams_left_ == 0 && has_goal_) {
+    const FollowCommand cmd = follower_.step(pose_, dt_);
+    wheels = cmd.wheels;
+    mode = cmd.mode == FollowMode::TurnOnSpot ? RobotMode::Turning
+           : cmd.mode == FollowMode::Drive    ? RobotMode::Driving
+                                              : RobotMode::Stopped;
+    if (cmd.finished) goal_reached_event_ = true;
+    if (follower_.stats().fallbacks != last_fallbacks_) {
+      last_fallbacks_ = follower_.stats().fallbacks;
+      events_.push_back({time_s_, "fallback", toString(follower_.lastFallback())});
+    }
+  }
+
+  // 4. Move, and check the body against the truth.
+  // The wheel bounds (and the optional acceleration bound) apply to every command.
+  wheels = limitWheelSpeeds(wheels, wheels_, config_.robot, dt_);
+  const Pose2 next = integrateTwist(pose_, wheelsToTwist(wheels, config_.robot.half_axle_m), dt_);
+  if (discOverlapsOccupied(world_->truth, {next.x, next.y}, config_.robot.radius_m)) {
+    ++metrics_.contacts;
+    contact_event_ = true;
+    wheels = {0.0, 0.0};
+    mode = RobotMode::Stopped;
+    follower_.clearPath();
+    events_.push_back({time_s_, "contact", fmt("x=%.3f y=%.3f", next.x, next.y)});
+  } else {
+    metrics_.path_length_m += std::abs(0.5 * (wheels.left + wheels.right)) * dt_;
+    pose_ = next;
+  }
+  wheels_ = wheels;
+  metrics_.max_wheel_speed_mps =
+      std::max({metrics_.max_wheel_speed_mps, std::abs(wheels.left), std::abs(wheels.right)});
+  mode_ = mode;
+  (mode == RobotMode::Driving   ? metrics_.time_driving_s
+   : mode == RobotMode::Turning ? metrics_.time_turning_s
+                                : metrics_.time_stopped_s) += dt_;
+  if (record_.trajectory && tick_ % record_.trajectory_decimation == 0) {
+    trajectory_.push_back({time_s_, pose_, wheels.left, wheels.right, mode});
+  }
+  ++tick_;
+  time_s_ = static_cast<double>(tick_) * dt_;
+  metrics_.exploration_time_s = time_s_;
+
+  if (std::hypot(pose_.x - progress_anchor_.x, pose_.y - progress_anchor_.y) > 0.25) {
+    progress_anchor_ = {pose_.x, pose_.y};
+    last_progress_s_ = time_s_;
+  }
+  if (time_s_ + 1e-9 >= next_timeline_s_) {
+    recordTimeline();
+    next_timeline_s_ += config_.limits.timeline_period_s;
+  }
+  metrics_.wall_s += seconds(Clock::now() - wall0);
+  if (time_s_ >= config_.limits.time_limit_s) {
+    end(RunStatus::Timeout);
+  } else if (!strategy_->manual() && time_s_ - last_progress_s_ >= config_.limits.stuck_time_s) {
+    end(RunStatus::Stuck);
+  }
+  return status_ == RunStatus::Running;
+}
+
+RunResult Simulation::result() const {
+  RunResult r;
+  r.strategy = strategy_->id();
+  r.map = world_->name;
+  r.start = start_;
+  r.status = status_;
+  r.metrics = metrics_;
+  r.metrics.fallbacks = follower_.stats().fallbacks;
+  r.trajectory = trajectory_;
+  r.timeline = timeline_;
+  r.events = events_;
+  return r;
+}
+
+RunResult Simulation::run() {
+  while (step()) {
+  }
+  RunResult r;
+  r.strategy = strategy_->id();
+  r.map = world_->name;
+  r.start = start_;
+  r.status = status_;
+  r.metrics = metrics_;
+  r.trajectory = std::move(trajectory_);
+  r.timeline = std::move(timeline_);
+  r.events = std::move(events_);
+  return r;
+}
+
+}  // namespace exsim

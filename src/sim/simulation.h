@@ -1,0 +1,150 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mapping/knowledge_map.h"
+#include "planning/frontier_search.h"
+#include "planning/reference_path.h"
+#include "robot/diff_drive.h"
+#include "robot/path_follower.h"
+#include "sensor/scanner.h"
+#include "sim/run_result.h"
+#include "sim/sim_config.h"
+#include "sim/world.h"
+#include "strategy/strategy.h"
+
+namespace exsim {
+
+/// What to record while running (memory grows with these).
+struct RecordOptions {
+  /// Record every tick's pose and wheel speeds (trajectory.csv).
+  bool trajectory = true;
+  /// Keep every Nth trajectory sample only. [Limit: >= 1]
+  int trajectory_decimation = 1;
+};
+
+/// One exploration run: a world, a strategy, a robot with a rotating scanner.
+///
+/// Each tick (one beam period) runs, in this order:
+///   1. the scanner fires one beam; the knowledge map, frontiers and C-space update;
+///   2. the strategy decides (continue, replan, stop and scan) from this tick's events;
+///   3. the controller commands the wheels (zero while stopped);
+///   4. the robot moves (exact arcs) and is checked against the truth: a contact stops it.
+/// There is no wall clock inside: the same inputs give the same run.
+class Simulation {
+ public:
+  Simulation(std::shared_ptr<const World> world, const SimConfig& config,
+             std::unique_ptr<Strategy> strategy, Pose2 start, RecordOptions record = {});
+
+  /// Advances one tick; returns false once the run has ended.
+  bool step();
+  /// Steps until the run ends; returns the result (trajectory and events moved out).
+  RunResult run();
+  /// The result so far (copies the records).
+  RunResult result() const;
+
+  RunStatus status() const { return status_; }
+  double time() const { return time_s_; }
+  Pose2 pose() const { return pose_; }
+  RobotMode mode() const { return mode_; }
+  const World& world() const { return *world_; }
+  const SimConfig& config() const { return config_; }
+  const KnowledgeMap& knowledge() const { return knowledge_; }
+  const RunMetrics& metrics() const { return metrics_; }
+  /// The path being followed (empty when none).
+  const ReferencePath& path() const { return path_; }
+  /// The grid path of the last plan.
+  const std::vector<Cell>& gridPath() const { return grid_path_; }
+  /// The last closest-frontier search's workspace, with its distance field (paper Fig. 2).
+  const DijkstraWorkspace& lastSearch() const { return search_; }
+  /// The last closest-frontier search's result.
+  const FrontierSearchResult& lastPlan() const { return last_plan_; }
+  /// The goal and the frontier cell it aims at, if any.
+  std::optional<Cell> goal() const { return has_goal_ ? std::optional<Cell>(goal_) : std::nullopt; }
+  std::optional<Cell> goalFrontier() const {
+    return has_goal_ ? std::optional<Cell>(goal_frontier_) : std::nullopt;
+  }
+  /// The beam fired this tick.
+  const BeamTrace& lastBeam() const { return beam_; }
+  /// True while a stationary full scan is under way.
+  bool scanning() const { return scan_beams_left_ > 0; }
+  const Strategy& strategy() const { return *strategy_; }
+
+  /// For manual strategies: the operator's command, held until changed; forward speed
+  /// [m/s] and turn rate [rad/s], scaled into the wheel bounds.
+  void setManualCommand(double forward_mps, double turn_rate_rps);
+  /// For manual strategies: the operator declares the exploration finished.
+  void finishManual();
+
+ private:
+  void plan(ReplanReason reason);
+  void startScan(bool is_stop);
+  bool pathBlocked();
+  void recordTimeline();
+  void end(RunStatus status);
+  double coverage() const;
+
+  std::shared_ptr<const World> world_;
+  SimConfig config_;
+  std::unique_ptr<Strategy> strategy_;
+  RecordOptions record_;
+  RotatingScanner scanner_;
+  KnowledgeMap knowledge_;
+  DijkstraWorkspace search_;
+  FrontierSearchResult last_plan_;
+  PathFollower follower_;
+
+  RunStatus status_ = RunStatus::Running;
+  Pose2 start_;
+  Pose2 pose_;
+  double time_s_ = 0.0;
+  double dt_ = 0.0;
+  std::int64_t beam_index_ = 0;
+  std::int64_t tick_ = 0;
+  BeamTrace beam_;
+  RobotMode mode_ = RobotMode::Stopped;
+  WheelSpeeds wheels_{};
+
+  int scan_beams_left_ = 0;
+  bool initial_scan_ = true;
+  bool has_goal_ = false;
+  Cell goal_{};
+  Cell goal_frontier_{};
+  ReferencePath path_;
+  std::vector<Cell> grid_path_;
+  std::uint64_t checked_blocked_version_ = 0;
+
+  // Events carried to the next decision.
+  bool contact_event_ = false;
+  bool goal_reached_event_ = false;
+  bool follow_failed_event_ = false;
+  bool scan_finished_event_ = false;
+
+  // Manual driving.
+  double manual_forward_ = 0.0;
+  double manual_turn_ = 0.0;
+  bool manual_finish_ = false;
+
+  // Stuck detection: last time something was learnt or the robot moved away from an anchor.
+  double last_progress_s_ = 0.0;
+  Vec2 progress_anchor_{};
+  int last_fallbacks_ = 0;
+  double next_timeline_s_ = 0.0;
+
+  std::int32_t start_component_ = -1;
+  std::size_t start_component_size_ = 0;
+  std::size_t known_free_in_component_ = 0;
+
+  RunMetrics metrics_;
+  std::vector<TrajectorySample> trajectory_;
+  std::vector<TimelineSample> timeline_;
+  std::vector<RunEvent> events_;
+};
+
+/// Loads a map the way a run sees it (resolution and unknown handling from 'options').
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options);
+
+}  // namespace exsim

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grid/grid.h"
+
+namespace exsim {
+
+/// A ground-truth map prepared once for many runs (shared read-only across threads):
+/// free-space components and the clearance of every cell.
+struct World {
+  /// Map name as given by the user (bundled name or file stem).
+  std::string name;
+  /// Where it came from.
+  std::string source;
+  TruthMap truth;
+  /// 4-connected free-space component label per cell, -1 for occupied.
+  Grid<std::int32_t> component;
+  /// Cells per component label.
+  std::vector<std::size_t> component_size;
+  /// Distance from each cell centre to the nearest occupied cell centre (or the border). [Units: m]
+  Grid<float> clearance;
+
+  /// Builds the components and the clearance of 'truth'.
+  static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth);
+};
+
+/// Cells that a robot of 'radius_m' may start on: free, clearance above the radius, in the
+/// largest such 8-connected region (so the robot never starts in a nook it cannot leave).
+std::vector<std::uint32_t> startCandidates(const World& world, double radius_m);
+
+/// A start pose drawn uniformly from 'candidates' with a uniform heading, from 'seed' alone
+/// (bit-exact on every platform); throws InputError if there is no candidate.
+Pose2 drawStart(const World& world, const std::vector<std::uint32_t>& candidates,
+                std::uint64_t seed);
+
+/// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher) to the cells where
+/// 'is_site' is true, in cells squared; cells outside the grid are sites if 'border_is_site'.
+std::vector<float> squaredDistanceTransform(int width, int height,
+                                            const std::vector<std::uint8_t>& is_site,
+                                            bool border_is_site);
+
+}  // namespace exsim

@@ -1,0 +1,92 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "grid/error.h"
+
+namespace exsim {
+namespace {
+
+TruthMap room(int w, int h, double res) {
+  TruthMap t(GridGeometry{res, 0, 0, w, h}, CellState::Free);
+  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
+  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
+  return t;
+}
+
+TEST(DistanceTransform, EqualsBruteForceOnRandomSites) {
+  std::mt19937_64 rng(7);
+  const int w = 37, h = 23;
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<std::uint8_t> site(w * h);
+    for (auto& s : site) s = (rng() % 17) == 0;
+    for (const bool border : {false, true}) {
+      const auto d = squaredDistanceTransform(w, h, site, border);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          double best = 1e30;
+          for (int j = 0; j < h; ++j) {
+            for (int i = 0; i < w; ++i) {
+              if (site[j * w + i])
+                best = std::min(best, double((x - i) * (x - i) + (y - j) * (y - j)));
+            }
+          }
+          if (border) {
+            best = std::min({best, double((x + 1) * (x + 1)), double((w - x) * (w - x)),
+                             double((y + 1) * (y + 1)), double((h - y) * (h - y))});
+          }
+          if (best >= 1e29) continue;  // no site at all in reach
+          ASSERT_FLOAT_EQ(d[y * w + x], static_cast<float>(best)) << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST(World, ComponentsAreFourConnected) {
+  TruthMap t = room(10, 10, 0.1);
+  // A wall with only a diagonal gap: two components, since a diagonal is no way through.
+  for (int y = 0; y < 10; ++y) t.at({5, y}) = CellState::Occupied;
+  t.at({5, 4}) = CellState::Free;  // a real 4-connected gap joins them
+  auto w1 = World::prepare("t", "test", t);
+  EXPECT_EQ(w1->component_size.size(), 1u);
+  t.at({5, 4}) = CellState::Occupied;
+  auto w2 = World::prepare("t", "test", t);
+  ASSERT_EQ(w2->component_size.size(), 2u);
+  EXPECT_EQ(w2->component_size[0] + w2->component_size[1], 2u * 4u * 8u);
+}
+
+TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
+  auto w = World::prepare("t", "test", room(21, 11, 0.05));
+  EXPECT_NEAR(w->clearance.at({10, 5}), 5 * 0.05, 1e-6);
+  EXPECT_NEAR(w->clearance.at({1, 1}), 0.05, 1e-6);
+  EXPECT_EQ(w->clearance.at({0, 0}), 0.0f);
+}
+
+TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
+  auto w = World::prepare("t", "test", room(200, 120, 0.05));
+  const auto cand = startCandidates(*w, 0.38);
+  ASSERT_FALSE(cand.empty());
+  for (const auto c : cand) EXPECT_GT(w->clearance[c], 0.38f);
+  const Pose2 a = drawStart(*w, cand, 42), b = drawStart(*w, cand, 42), c = drawStart(*w, cand, 43);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_GT(a.theta, -M_PI);
+  EXPECT_LE(a.theta, M_PI);
+}
+
+TEST(StartPoses, LargestRegionOnly) {
+  TruthMap t = room(200, 100, 0.05);
+  for (int y = 0; y < 100; ++y)
+    t.at({40, y}) = CellState::Occupied;  // small room x<40, big room x>40
+  auto w = World::prepare("t", "test", t);
+  const auto cand = startCandidates(*w, 0.38);
+  for (const auto c : cand) EXPECT_GT(w->truth.geometry().cellAt(c).x, 40);
+  EXPECT_THROW(drawStart(*w, {}, 1), InputError);
+}
+
+}  // namespace
+}  // namespace exsim
