@@ -6,7 +6,7 @@
 
 namespace exsim {
 
-ReferencePath roundCorners(const std::vector<Vec2>& input, double radius_m) {
+ReferencePath roundPolylineCorners(const std::vector<Vec2>& input, double radius_m) {
   std::vector<Vec2> p;
   for (const Vec2& q : input) {
     if (p.empty() || std::hypot(q.x - p.back().x, q.y - p.back().y) > 1e-9) p.push_back(q);
