@@ -124,7 +124,21 @@ inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
 }
 
 void KnowledgeMap::flushFree() {
-  for (const Pending& p : pending_) fixFrontierAround(p.i, p.x, p.y);
+  // The frontier index is large and touched a row apart along steep beams: cache misses
+  // dominate, so fetch the lines a few cells ahead (the beam's cells are all known here).
+  constexpr std::size_t kAhead = 8;
+  const std::size_t n = pending_.size();
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  const std::size_t size = frontier_pos_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + kAhead < n) {
+      const std::size_t j = pending_[k + kAhead].i;
+      __builtin_prefetch(&frontier_pos_[j]);
+      if (j >= w) __builtin_prefetch(&frontier_pos_[j - w]);
+      if (j + w < size) __builtin_prefetch(&frontier_pos_[j + w]);
+    }
+    fixFrontierAround(pending_[k].i, pending_[k].x, pending_[k].y);
+  }
   pending_.clear();
 }
 
