@@ -159,7 +159,10 @@ ReferencePath makePath(const std::string& spec, double corner_radius_m) {
     pts = readCsvPoints(spec);
     where = spec;
   } else {
-    throw InputError("--path: unknown path '" + spec + "', expected " + kPathHelp);
+    throw InputError("--path: unknown path '" + spec +
+                     "', expected line[:LENGTH], circle:R, figure8:R, polyline:x1,y1;x2,y2;... or "
+                     "an existing CSV "
+                     "file of x,y points");
   }
   path = roundPolylineCorners(pts, corner_radius_m);
   if (path.empty()) throw InputError(where + ": expected at least two distinct points");
@@ -196,16 +199,33 @@ Metrics measure(const FollowRun& run, double settle_band_m) {
 
 void drawFigure(const std::string& out, const std::string& spec, const ReferencePath& path,
                 const FollowRun& run, const RobotConfig& robot) {
-  Figure fig(1000, 1250);
+  const std::vector<Vec2> dense = path.densify(0.01);
+  // Size the track panel to the data's aspect ratio (equal axes), within limits, so a long
+  // line does not leave a tall empty panel.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x - robot.radius_m);
+    x1 = std::max(x1, x + robot.radius_m);
+    y0 = std::min(y0, y - robot.radius_m);
+    y1 = std::max(y1, y + robot.radius_m);
+  };
+  for (const Vec2& p : dense) grow(p.x, p.y);
+  for (const FollowSample& s : run.samples) grow(s.pose.x, s.pose.y);
+  const int width = 1000, time_panel = 280, title = 34;
+  const double aspect = (y1 - y0) / std::max(1e-9, x1 - x0);
+  const int track_h = static_cast<int>(std::clamp(900.0 * aspect + 110.0, 330.0, 1000.0));
+  const int height = title + track_h + 2 * time_panel;
+  const double content = height - title;
+  Figure fig(width, height);
   fig.setTitle("exsim follow  " + spec);
-  Axes& track = fig.subplot(4, 1, 0, 2, 1);
+  Axes& track = fig.addAxes(0.0, 0.0, 1.0, track_h / content);
   track.setTitle("Path and robot trace");
   track.setXLabel("x [m]");
   track.setYLabel("y [m]");
   track.setEqualAspect(true);
   track.setLegend(LegendPosition::UpperRight);
   std::vector<double> px, py;
-  for (const Vec2& p : path.densify(0.01)) {
+  for (const Vec2& p : dense) {
     px.push_back(p.x);
     py.push_back(p.y);
   }
@@ -220,7 +240,7 @@ void drawFigure(const std::string& out, const std::string& spec, const Reference
                  {paletteColor(0).withAlpha(0.08), paletteColor(0).withAlpha(0.6), 1.0});
     track.line({s.pose.x, s.pose.x + robot.radius_m * std::cos(s.pose.theta)},
                {s.pose.y, s.pose.y + robot.radius_m * std::sin(s.pose.theta)},
-               {paletteColor(0).withAlpha(0.8), 1.5});
+               {rgb8(20, 40, 90), 1.5});
   }
   std::vector<double> tx, ty, t, e, vl, vr, fx, fy, ft;
   FollowMode prev = FollowMode::Drive;
@@ -249,7 +269,7 @@ void drawFigure(const std::string& out, const std::string& spec, const Reference
     track.scatter(fx, fy,
                   {paletteColor(3), MarkerShape::Cross, 12, false, "fallback (turn on the spot)"});
 
-  Axes& lat = fig.subplot(4, 1, 2);
+  Axes& lat = fig.addAxes(0.0, track_h / content, 1.0, time_panel / content);
   lat.setTitle("Lateral error (signed distance to the path, left > 0)");
   lat.setXLabel("time [s]");
   lat.setYLabel("error [m]");
@@ -257,7 +277,7 @@ void drawFigure(const std::string& out, const std::string& spec, const Reference
   for (double f : ft) lat.vline(f, {paletteColor(3).withAlpha(0.7), 1.0, {4, 3}});
   lat.line(t, e, {paletteColor(0), 1.5});
 
-  Axes& wheels = fig.subplot(4, 1, 3);
+  Axes& wheels = fig.addAxes(0.0, (track_h + time_panel) / content, 1.0, time_panel / content);
   wheels.setTitle("Wheel speeds");
   wheels.setXLabel("time [s]");
   wheels.setYLabel("speed [m/s]");
