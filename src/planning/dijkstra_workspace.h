@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -23,9 +24,14 @@ inline constexpr std::uint32_t kUnreachedDistance = std::numeric_limits<std::uin
 /// What the last search did with a cell (for drawing the paper's Fig. 2).
 enum class SearchMark : std::uint8_t { Untouched = 0, Queued = 1, Settled = 2 };
 
-/// Reusable memory of the grid Dijkstra: distance field, per-cell search mark and the bucket
-/// queue. Starting a search costs O(1) (a generation stamp), so nothing is reallocated or
-/// cleared per plan unless the grid size changes. The field stays readable until the next search.
+/// Reusable memory of the grid Dijkstra: one 32-bit distance per cell and the bucket queue.
+/// Nothing is reallocated per plan unless the grid size changes; starting a search resets
+/// only the cells the previous one reached. The field stays readable until the next search.
+
+///
+/// No per-cell state besides the distance: a queue entry is live iff its bucket distance
+/// equals the cell's distance, and a cell is settled iff its distance is below the distance
+/// where the search stopped (ties at that distance are recorded when it stops).
 class DijkstraWorkspace {
  public:
   DijkstraWorkspace() = default;
@@ -38,59 +44,54 @@ class DijkstraWorkspace {
   /// Grid height of the last search. [Units: cells]
   int height() const { return height_; }
   /// Number of cells of the last search's grid.
-  std::size_t size() const { return stamp_.size(); }
-
+  std::size_t size() const {
+    return static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  }
   /// What the last search did with cell 'i'.
-  SearchMark mark(std::size_t i) const {
-    const std::uint32_t s = stamp_[i];
-    return s == settledStamp()  ? SearchMark::Settled
-           : s == queuedStamp() ? SearchMark::Queued
-                                : SearchMark::Untouched;
-  }
+  SearchMark mark(std::size_t i) const;
   /// Scaled distance of cell 'i' (final if settled, tentative if queued), else kUnreachedDistance.
-  std::uint32_t scaledDistance(std::size_t i) const {
-    return stamp_[i] >= queuedStamp() ? dist_[i] : kUnreachedDistance;
-  }
+  std::uint32_t scaledDistance(std::size_t i) const { return dist_[i]; }
   /// Distance of cell 'i' in cells, or +infinity if unreached.
   double distanceCells(std::size_t i) const {
     const std::uint32_t d = scaledDistance(i);
     return d == kUnreachedDistance ? std::numeric_limits<double>::infinity() : d / kStepCostPerCell;
   }
   /// True if cell 'i' was settled (its distance is final).
-  bool settled(std::size_t i) const { return stamp_[i] == settledStamp(); }
-
-  // Search internals, used by gridDijkstra().
-  /// Sets the tentative distance of an unsettled cell and queues it.
-  void push(std::uint32_t i, std::uint32_t scaled_distance) {
-    if (stamp_[i] < queuedStamp()) {
-      stamp_[i] = queuedStamp();
-      ++reached_;
-    }
-    dist_[i] = scaled_distance;
-    buckets_[scaled_distance % kBucketCount].push_back(i);
-  }
-  /// Marks 'i' settled.
-  void settle(std::uint32_t i) { stamp_[i] = settledStamp(); }
-  /// The bucket of distance 'd' (the queue is circular: live entries span < kBucketCount).
-  std::vector<std::uint32_t>& bucket(std::uint64_t d) { return buckets_[d % kBucketCount]; }
-  /// Empties all buckets (after a search stopped early), keeping their capacity.
-  void clearBuckets();
+  bool settled(std::size_t i) const { return mark(i) == SearchMark::Settled; }
   /// Cells that received a distance in the last search (settled + queued).
   std::size_t reached() const { return reached_; }
 
-  /// Number of circular buckets: one more than the largest step cost.
+  // Search internals, used by gridDijkstra().
+  /// The distance array (flat index), written by the search's inner loop.
+  std::uint32_t* distances() { return dist_.data(); }
+  /// Records the bounding box of the reached cells (x_lo > x_hi: none), which the next
+  /// begin() resets.
+  void recordReached(int x_lo, int x_hi, int y_lo, int y_hi) {
+    x_lo_ = x_lo, x_hi_ = x_hi, y_lo_ = y_lo, y_hi_ = y_hi;
+  }
+  /// Records the number of cells reached (settled + queued).
+  void setReached(std::size_t n) { reached_ = n; }
+  /// Bucket number 'b' (0 <= b < kBucketCount); distance d lives in bucket d % kBucketCount.
+  std::vector<std::uint32_t>& bucket(std::size_t b) { return buckets_[b]; }
+  /// Records that the search stopped while popping distance 'd': the live entries left in
+  /// the buckets stay queued (those at exactly 'd' are remembered for mark()). Empties all
+  /// buckets, keeping their capacity, and returns the number of queued cells.
+  std::size_t stopAt(std::uint32_t d);
+
+  /// Number of circular buckets: one more than the largest step cost, so live entries
+  /// (distances in [cur, cur + kDiagonalStepCost]) never share a bucket with another distance.
   static constexpr std::size_t kBucketCount = kDiagonalStepCost + 1;
 
  private:
-  std::uint32_t queuedStamp() const { return 2 * generation_; }
-  std::uint32_t settledStamp() const { return 2 * generation_ + 1; }
-
   int width_ = 0, height_ = 0;
   std::vector<std::uint32_t> dist_;
-  // stamp < queuedStamp(): untouched in this search; == queued / == settled otherwise.
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t generation_ = 0;
   std::size_t reached_ = 0;
+  // Bounding box of the reached cells (empty if x_lo_ > x_hi_).
+  int x_lo_ = 1, x_hi_ = 0, y_lo_ = 1, y_hi_ = 0;
+  // Where the search stopped early (kUnreachedDistance: it ran to exhaustion) and the cells
+  // at exactly that distance that were still queued, sorted.
+  std::uint32_t stop_distance_ = kUnreachedDistance;
+  std::vector<std::uint32_t> unpopped_at_stop_;
   std::vector<std::vector<std::uint32_t>> buckets_ =
       std::vector<std::vector<std::uint32_t>>(kBucketCount);
 };

@@ -57,63 +57,81 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   const std::ptrdiff_t stride = w;
   const std::ptrdiff_t offset[8] = {1,          stride,     -1,          -stride,
                                     stride + 1, stride - 1, -stride - 1, -stride + 1};
-  ws.push(start, 0);
-  std::size_t pending = 1;  // entries in the buckets, stale ones included
-  for (std::uint64_t cur = 0; pending > 0; ++cur) {
-    std::vector<std::uint32_t>& bucket = ws.bucket(cur);
+  // Hot state in locals: stores into the distance array may alias members of 'ws'.
+  std::uint32_t* const dist = ws.distances();
+  std::size_t settled = 0, pending = 1;  // pending: entries incl. stale ones
+  int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
+  int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
+  dist[start] = 0;
+  ws.bucket(0).push_back(start);
+  auto finish = [&](std::uint64_t stop_distance) {
+    out.settled = settled;
+    // Reached cells are neighbours of settled ones: the settled box grown by one holds them.
+    ws.recordReached(std::max(0, x_lo - 1), std::min(w - 1, x_hi + 1), std::max(0, y_lo - 1),
+                     std::min(h - 1, y_hi + 1));
+    out.queued = out.found ? ws.stopAt(static_cast<std::uint32_t>(stop_distance)) : 0;
+    ws.setReached(settled + out.queued);
+    return out;
+  };
+  std::size_t b = 0;  // bucket of distance 'cur'
+  for (std::uint64_t cur = 0; pending > 0;
+       ++cur, b = b + 1 == DijkstraWorkspace::kBucketCount ? 0 : b + 1) {
+    std::vector<std::uint32_t>& bucket = ws.bucket(b);
     while (!bucket.empty()) {
       const std::uint32_t c = bucket.back();
       bucket.pop_back();
       --pending;
       // A cell is queued again when its distance improves; the older entry is stale.
-      if (ws.settled(c)) continue;
-      ws.settle(c);
-      ++out.settled;
+      if (dist[c] != cur) continue;
+      ++settled;
 
       const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
       const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
       bool inside[8];
       bool trav[8];
-      std::uint32_t nb[8];
       for (int k = 0; k < 8; ++k) {
         inside[k] = interior || (x + kGridDirections[k].dx >= 0 && x + kGridDirections[k].dx < w &&
                                  y + kGridDirections[k].dy >= 0 && y + kGridDirections[k].dy < h);
-        nb[k] = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-        trav[k] = inside[k] && view.traversable(nb[k]);
+        trav[k] =
+            inside[k] &&
+            view.traversable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offset[k]));
       }
-      // Goal test first, so a goal cell's neighbours are not queued after it.
-      for (int k = 0; k < 8; ++k) {
-        if (inside[k] && !trav[k] && view.goal(nb[k])) {
+      // Goal test first, so a goal cell's neighbours are not queued after it. Goal cells are
+      // never traversable, so an all-traversable neighbourhood needs no test.
+      const bool all_trav =
+          trav[0] && trav[1] && trav[2] && trav[3] && trav[4] && trav[5] && trav[6] && trav[7];
+      for (int k = 0; k < 8 && !all_trav; ++k) {
+        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+        if (inside[k] && !trav[k] && view.goal(n)) {
           out.found = true;
           out.goal = c;
-          out.frontier = nb[k];
+          out.frontier = n;
           out.scaled_distance = static_cast<std::uint32_t>(cur);
-          out.queued = ws.reached() - out.settled;
-          ws.clearBuckets();
-          return out;
+          return finish(cur);
         }
       }
       for (int k = 0; k < 8; ++k) {
         if (!trav[k]) continue;
         if (k >= 4 && !(trav[kDiagonalComponents[k - 4][0]] && trav[kDiagonalComponents[k - 4][1]]))
           continue;
-        const std::uint32_t n = nb[k];
-        if (ws.settled(n)) continue;
+        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+        // Settled neighbours have dist <= cur < nd, so this test also skips them.
         const std::uint64_t nd = cur + (k < 4 ? kOrthogonalStepCost : kDiagonalStepCost);
+        if (nd >= dist[n]) continue;
         if (nd > kMaxScaledDistance) {
           out.distance_overflow = true;
           continue;
         }
-        if (nd < ws.scaledDistance(n)) {
-          ws.push(n, static_cast<std::uint32_t>(nd));
-          ++pending;
-        }
+        dist[n] = static_cast<std::uint32_t>(nd);
+        ws.bucket(nd % DijkstraWorkspace::kBucketCount).push_back(n);
+        ++pending;
       }
     }
   }
-  out.queued = ws.reached() - out.settled;
-  return out;
+  return finish(0);
 }
 
 /// The paper's backward search: from 'goal' (settled in 'ws'), repeatedly steps to the settled

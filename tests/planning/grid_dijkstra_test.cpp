@@ -205,6 +205,28 @@ TEST(GridDijkstra, WorkspaceReuseForgetsThePreviousSearch) {
   EXPECT_EQ(ws.scaledDistance(at(c, 2, 2)), 2 * D);
 }
 
+TEST(GridDijkstra, EarlyStopLeavesNoStaleDistancesForTheNextSearch) {
+  // First search stops at a frontier next to the start with its ring still queued; the next
+  // one on a same-size grid, walled off from that ring, must not see those distances.
+  GridMask a(10, 10);
+  a.setGoal({6, 5});
+  DijkstraWorkspace ws;
+  const GridSearchOutcome o = gridDijkstra(a, at(a, 4, 5), ws);
+  ASSERT_TRUE(o.found);
+  EXPECT_EQ(o.goal, at(a, 5, 5));
+  EXPECT_GT(o.queued, 0u);
+  GridMask b(10, 10, false);
+  b.setTraversable({0, 0}, true);
+  b.setTraversable({1, 0}, true);
+  const GridSearchOutcome p = gridDijkstra(b, at(b, 0, 0), ws);
+  EXPECT_EQ(p.settled, 2u);
+  for (std::uint32_t i = 0; i < 100; ++i) {
+    if (i == at(b, 0, 0) || i == at(b, 1, 0)) continue;
+    EXPECT_EQ(ws.scaledDistance(i), kUnreachedDistance) << i;
+    EXPECT_EQ(ws.mark(i), SearchMark::Untouched) << i;
+  }
+}
+
 TEST(ClosestGoal, RelocatesANonTraversableStart) {
   GridMask m(7, 7);
   // The robot's cell and its 4-neighbours blocked; the four diagonals tie as nearest and
