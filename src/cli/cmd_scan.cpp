@@ -1,8 +1,186 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
+#include "grid/error.h"
+#include "grid/map_io.h"
+#include "mapping/frontier_regions.h"
+#include "mapping/knowledge_map.h"
+#include "render/image.h"
+#include "render/map_drawing.h"
+#include "sensor/scanner.h"
 
 namespace exsim::cli {
 
-// Placeholder until this command group lands.
-void addScanCommands(CLI::App& /*app*/) {}
+namespace {
+
+struct ScanArgs {
+  std::string map;
+  std::string pose;
+  int revolutions = 1;
+  std::string scanner = "vz400";
+  double resolution_m = 0.0;
+  double image_resolution_m = 0.0;
+  double robot_radius_m = 0.35;
+  std::string out;
+  int max_side = 1600;
+  bool json = false;
+};
+
+Pose2 parsePose(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    std::size_t used = 0;
+    double d = 0.0;
+    try {
+      d = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < part.size() && part[used] == ' ') ++used;
+    if (part.empty() || used != part.size() || !std::isfinite(d)) {
+      throw InputError("--pose: expected X,Y,THETA (metres, metres, radians), got '" + text + "'");
+    }
+    v.push_back(d);
+  }
+  if (v.size() != 3 || text.back() == ',') {
+    throw InputError("--pose: expected X,Y,THETA (metres, metres, radians), got '" + text + "'");
+  }
+  return {v[0], v[1], v[2]};
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+void scan(const ScanArgs& a) {
+  const Pose2 pose = parsePose(a.pose);
+  const ScannerConfig sc = scannerPreset(a.scanner);
+  MapLoadOptions opt;
+  opt.resolution_m = a.resolution_m;
+  opt.image_resolution_m = a.image_resolution_m;
+  const LoadedMap lm = loadMap(a.map, opt);
+  const TruthMap& truth = lm.truth;
+  const GridGeometry& g = truth.geometry();
+  const Cell rc = g.toCell(pose.x, pose.y);
+  if (!g.contains(rc)) {
+    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") lies outside map '" +
+                     lm.name + "', which covers x in [" + num(g.origin_x) + ", " +
+                     num(g.origin_x + g.widthM()) + "), y in [" + num(g.origin_y) + ", " +
+                     num(g.origin_y + g.heightM()) + ") m");
+  }
+  if (truth.at(rc) == CellState::Occupied) {
+    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") is in an occupied cell (" +
+                     std::to_string(rc.x) + ", " + std::to_string(rc.y) + ") of map '" + lm.name +
+                     "'; pick a free position");
+  }
+  MappingConfig mc;
+  mc.robot_radius_m = a.robot_radius_m;
+  KnowledgeMap km(g, mc);
+  const RotatingScanner scanner(sc);
+  KnowledgeOverlay overlay;
+  overlay.robot = pose;
+  overlay.robot_radius_m = a.robot_radius_m;
+  // The robot stands still, so beam k leaves at heading + beamAngle(k).
+  const std::int64_t total =
+      static_cast<std::int64_t>(a.revolutions) * scanner.beamsPerRevolution();
+  std::size_t fired = 0;
+  for (std::int64_t k = 0; k < total; ++k) {
+    if (!scanner.fires(k)) continue;
+    const BeamResult r =
+        km.scanBeam(truth, {pose.x, pose.y}, pose.theta + scanner.beamAngle(k), sc);
+    overlay.beam_ends.push_back(r.end);
+    ++fired;
+  }
+  const std::vector<FrontierRegion> regions = validFrontierRegions(km);
+  std::size_t valid_cells = 0;
+  for (const auto& r : regions) valid_cells += r.cells.size();
+  KnowledgeViewOptions vo;
+  vo.max_side = a.max_side;
+  ViewFrame frame;
+  const RgbImage img = drawKnowledgeView(km, regions, overlay, vo, &frame);
+  writePng(a.out, img);
+
+  if (a.json) {
+    nlohmann::json j;
+    j["map"] = lm.name;
+    j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"theta", pose.theta}};
+    j["scanner"] = sc.preset;
+    j["revolutions"] = a.revolutions;
+    j["beams"] = fired;
+    j["resolution_m"] = g.resolution;
+    j["free_cells"] = km.freeCount();
+    j["occupied_cells"] = km.occupiedCount();
+    j["frontier_cells"] = km.frontierCells().size();
+    j["valid_frontier_cells"] = valid_cells;
+    j["explored_area_m2"] = static_cast<double>(km.freeCount()) * g.resolution * g.resolution;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& r : regions) {
+      list.push_back(
+          {{"cells", r.cells.size()}, {"centroid_x", r.centroid_x}, {"centroid_y", r.centroid_y}});
+    }
+    j["valid_frontiers"] = list;
+    j["image"] = {{"path", a.out},
+                  {"width", img.width()},
+                  {"height", img.height()},
+                  {"cells_per_pixel", frame.cells_per_pixel}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << lm.name << ": " << fired << " beams (" << a.revolutions << " revolution"
+              << (a.revolutions == 1 ? "" : "s") << ", " << sc.preset << ") from (" << num(pose.x)
+              << ", " << num(pose.y) << ", " << num(pose.theta) << "): " << km.freeCount()
+              << " free, " << km.occupiedCount() << " occupied, " << km.frontierCells().size()
+              << " frontier cells, " << regions.size() << " valid frontier region"
+              << (regions.size() == 1 ? "" : "s") << " (" << valid_cells << " cells) -> " << a.out
+              << " (" << img.width() << " x " << img.height() << " px)\n";
+    for (const auto& r : regions) {
+      std::cout << "  valid frontier: " << r.cells.size() << " cells at (" << num(r.centroid_x)
+                << ", " << num(r.centroid_y) << ")\n";
+    }
+  }
+}
+
+}  // namespace
+
+void addScanCommands(CLI::App& app) {
+  auto a = std::make_shared<ScanArgs>();
+  auto* sc = app.add_subcommand(
+      "scan",
+      "Place a standing robot on a map, fire K scanner revolutions and draw what it knows "
+      "(the paper's Fig. 3): free, occupied, frontier and valid frontier cells");
+  sc->add_option("--map", a->map, "Bundled map name (see 'exsim maps') or map file path")
+      ->required();
+  sc->add_option("--pose", a->pose, "Robot pose X,Y,THETA in metres, metres, radians (world frame)")
+      ->required()
+      ->allow_extra_args(false);
+  sc->add_option("--revolutions", a->revolutions, "Scanner revolutions to fire (default 1)")
+      ->check(CLI::Range(1, 1000));
+  sc->add_option("--scanner", a->scanner, "Scanner preset (default vz400)")
+      ->check(CLI::IsMember(scannerPresetNames()));
+  sc->add_option("--resolution", a->resolution_m,
+                 "Resample the map to this cell size in metres (default: the map's own)")
+      ->check(CLI::NonNegativeNumber);
+  sc->add_option("--image-resolution", a->image_resolution_m,
+                 "Metres per pixel of a plain .png/.pgm map image (required for those)")
+      ->check(CLI::NonNegativeNumber);
+  sc->add_option("--robot-radius", a->robot_radius_m, "Robot disc radius in metres (default 0.35)")
+      ->check(CLI::PositiveNumber);
+  sc->add_option("--out", a->out, "Output PNG file")->required();
+  sc->add_option("--max-side", a->max_side, "Largest image side in pixels (default 1600)")
+      ->check(CLI::Range(16, 20000));
+  sc->add_flag("--json", a->json, "Print one JSON object with the counts and the valid frontiers");
+  sc->callback([a] { scan(*a); });
+}
 
 }  // namespace exsim::cli

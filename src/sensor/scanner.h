@@ -38,8 +38,12 @@ struct ScannerConfig {
   double beamRate() const;
 };
 
-/// The preset called 'name' ("vz400": the paper's RIEGL VZ-400; "lms200": a SICK LMS-200-like
-/// 180 degree scanner with ~4 cm spot at 5 m); throws InputError for an unknown name.
+/// The preset called 'name'; throws InputError for an unknown name.
+/// "vz400": the paper's RIEGL VZ-400: 360 deg, 1 deg, 5 s (72 beams/s), 30 m, thin beams.
+/// "lms200": a SICK LMS-200-like 2D scanner: 180 deg field of view centred on the heading,
+/// 1 deg, divergence 0.0079 rad + 0.5 mm exit (4.0 cm spot at 5 m), 30 m, period 2.5 s: 144
+/// beam slots/s of which the 181 in the field fire (72 beams/s on average, the VZ-400's
+/// measurement budget), a full front sweep every 2.5 s starting at -90 deg.
 ScannerConfig scannerPreset(const std::string& name);
 /// The names scannerPreset accepts.
 std::vector<std::string> scannerPresetNames();
@@ -66,14 +70,20 @@ struct BeamTrace {
   }
 };
 
-/// Traces one thin beam with integer Bresenham from the cell of 'origin' at world 'angle':
-/// cells before the first truth-occupied cell are free, that cell occupied, else free to
-/// max range (cells outside the grid end the beam).
+/// Traces one thin beam with integer Bresenham from the cell of 'origin' at world 'angle' to
+/// the cell holding origin + max_range * direction: cells before the first truth-occupied cell
+/// are free (the robot's own cell first), that cell occupied, else free to max range; cells
+/// outside the grid end the beam. Cells whose centre is nearer than min_range_m are not
+/// marked (an obstacle there still stops the beam, unmeasured).
 void traceBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config,
                BeamTrace& out);
 
 /// Traces a beam with divergence: marks every cell its widening footprint covers (the paper's
-/// "altered Bresenham"); equals traceBeam when divergence and exit diameter are 0.
+/// "altered Bresenham"); equals traceBeam when divergence and exit diameter are 0. Model: the
+/// central Bresenham line plus parallel lanes one cell apart along the minor axis; at range d
+/// the footprint is exit_diameter + d * divergence wide and a lane fires where its cell
+/// overlaps it; each lane stops at its own first obstacle and a lane that opens outside a
+/// blocked one starts blocked (shadows widen). 'hit' and 'end' report the nearest hit.
 void traceDivergentBeam(const TruthMap& truth, Vec2 origin, double angle,
                         const ScannerConfig& config, BeamTrace& out);
 
