@@ -223,7 +223,7 @@ void drawFigure(const std::string& out, const std::string& spec, const Reference
   track.setXLabel("x [m]");
   track.setYLabel("y [m]");
   track.setEqualAspect(true);
-  track.setLegend(LegendPosition::UpperRight);
+  track.setLegend(LegendPosition::Best);
   std::vector<double> px, py;
   for (const Vec2& p : dense) {
     px.push_back(p.x);
@@ -281,7 +281,7 @@ void drawFigure(const std::string& out, const std::string& spec, const Reference
   wheels.setTitle("Wheel speeds");
   wheels.setXLabel("time [s]");
   wheels.setYLabel("speed [m/s]");
-  wheels.setLegend(LegendPosition::LowerRight);
+  wheels.setLegend(LegendPosition::Best);
   const double vm = robot.max_wheel_speed_mps;
   wheels.hline(vm, {paletteColor(3), 1.2, {6, 4}, "+-V_m"});
   wheels.hline(-vm, {paletteColor(3), 1.2, {6, 4}});

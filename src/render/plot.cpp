@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -142,6 +144,12 @@ void Axes::text(double x, double y, std::string text, PlotColor color, double si
   items_.emplace_back(Text{x, y, std::move(text), color, size_px});
 }
 
+void Axes::image(std::shared_ptr<const RgbImage> image, double x0, double y0, double x1,
+                 double y1) {
+  if (!image || image->width() <= 0 || image->height() <= 0) return;
+  items_.emplace_back(Image{std::move(image), x0, y0, x1, y1});
+}
+
 namespace {
 
 struct Range {
@@ -219,6 +227,11 @@ std::vector<double> Axes::limits() const {
     } else if (const auto* t = std::get_if<Text>(&item)) {
       rx.add(t->x);
       ry.add(t->y);
+    } else if (const auto* im = std::get_if<Image>(&item)) {
+      rx.add(im->x0);
+      rx.add(im->x1);
+      ry.add(im->y0);
+      ry.add(im->y1);
     }
   }
   finishRange(rx, margin_, false);
@@ -247,7 +260,7 @@ void groupedBars(Axes& axes, const std::vector<std::string>& categories,
   for (std::size_t c = 0; c < categories.size(); ++c) pos.push_back(static_cast<double>(c));
   axes.setXTicks(pos, categories);
   axes.setXLimits(-0.5, static_cast<double>(categories.size()) - 0.5);
-  axes.setLegend(LegendPosition::UpperRight);
+  axes.setLegend(LegendPosition::Best);
 }
 
 // ---- Drawing ---------------------------------------------------------------------------
@@ -322,7 +335,7 @@ struct AxesPainter {
             using T = std::decay_t<decltype(it)>;
             if constexpr (std::is_same_v<T, Axes::Bars>) {
               label = it.style.fill.label;
-            } else if constexpr (std::is_same_v<T, Axes::Text>) {
+            } else if constexpr (std::is_same_v<T, Axes::Text> || std::is_same_v<T, Axes::Image>) {
               label = {};
             } else {
               label = it.style.label;
@@ -583,7 +596,90 @@ struct AxesPainter {
       setColor(t->color);
       cairo_move_to(cr, X(t->x), Y(t->y));
       cairo_show_text(cr, t->text.c_str());
+    } else if (const auto* im = std::get_if<Axes::Image>(&item)) {
+      drawImage(*im);
     }
+  }
+
+  void drawImage(const Axes::Image& im) const {
+    const RgbImage& img = *im.image;
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width(), img.height());
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+      cairo_surface_destroy(s);
+      return;
+    }
+    cairo_surface_flush(s);
+    unsigned char* data = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    for (int y = 0; y < img.height(); ++y) {
+      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+      for (int x = 0; x < img.width(); ++x) {
+        const Rgb& c = img.at(x, y);
+        row[x] = (std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b;
+      }
+    }
+    cairo_surface_mark_dirty(s);
+    const double dx0 = X(im.x0), dx1 = X(im.x1), dy0 = Y(im.y1), dy1 = Y(im.y0);
+    const double sx = (dx1 - dx0) / img.width(), sy = (dy1 - dy0) / img.height();
+    cairo_save(cr);
+    cairo_translate(cr, dx0, dy0);
+    cairo_scale(cr, sx, sy);
+    cairo_set_source_surface(cr, s, 0, 0);
+    // Enlarged map cells stay square; a shrunk image is filtered rather than aliased.
+    cairo_pattern_set_filter(cairo_get_source(cr), std::abs(sx) >= 1.0 && std::abs(sy) >= 1.0
+                                                       ? CAIRO_FILTER_NEAREST
+                                                       : CAIRO_FILTER_GOOD);
+    cairo_rectangle(cr, 0, 0, img.width(), img.height());
+    cairo_fill(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(s);
+  }
+
+  // How much data a legend box at (lx, ly, w, h) would hide: points of lines, markers and
+  // bands inside it (segments sampled so long lines count), plus covered bar area in px^2 / 16.
+  double dataUnder(double lx, double ly, double w, double h) const {
+    auto inside = [&](double x, double y) {
+      return x >= lx && x <= lx + w && y >= ly && y <= ly + h;
+    };
+    double cost = 0.0;
+    auto polyline = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
+      for (std::size_t i = 0; i < std::min(xs.size(), ys.size()); ++i) {
+        if (!std::isfinite(xs[i]) || !std::isfinite(ys[i])) continue;
+        const double x = X(xs[i]), y = Y(ys[i]);
+        cost += inside(x, y);
+        if (i + 1 < std::min(xs.size(), ys.size()) && std::isfinite(xs[i + 1]) &&
+            std::isfinite(ys[i + 1])) {
+          const double x2 = X(xs[i + 1]), y2 = Y(ys[i + 1]);
+          const int n = std::min(200, static_cast<int>(std::hypot(x2 - x, y2 - y) / 8.0));
+          for (int k = 1; k < n; ++k) cost += inside(x + (x2 - x) * k / n, y + (y2 - y) * k / n);
+        }
+      }
+    };
+    for (const Axes::Item& item : ax.items_) {
+      if (const auto* l = std::get_if<Axes::Line>(&item)) polyline(l->x, l->y);
+      if (const auto* sc = std::get_if<Axes::Scatter>(&item)) {
+        for (std::size_t i = 0; i < std::min(sc->x.size(), sc->y.size()); ++i)
+          cost += 4.0 * inside(X(sc->x[i]), Y(sc->y[i]));
+      }
+      if (const auto* b = std::get_if<Axes::Band>(&item)) {
+        polyline(b->x, b->lo);
+        polyline(b->x, b->hi);
+      }
+      if (const auto* p = std::get_if<Axes::Polygon>(&item)) polyline(p->x, p->y);
+      if (const auto* br = std::get_if<Axes::Bars>(&item)) {
+        for (std::size_t i = 0; i < std::min(br->x.size(), br->h.size()); ++i) {
+          const double e =
+              i < br->err.size() && std::isfinite(br->err[i]) ? std::abs(br->err[i]) : 0.0;
+          const double top = br->h[i] >= 0 ? br->h[i] + e : 0.0,
+                       bottom = br->h[i] >= 0 ? 0.0 : br->h[i] - e;
+          const double ix = std::min(lx + w, X(br->x[i] + 0.5 * br->style.width)) -
+                            std::max(lx, X(br->x[i] - 0.5 * br->style.width));
+          const double iy = std::min(ly + h, Y(bottom)) - std::max(ly, Y(top));
+          if (ix > 0 && iy > 0) cost += ix * iy / 16.0;
+        }
+      }
+    }
+    return cost;
   }
 
   void drawLegend() const {
@@ -595,24 +691,29 @@ struct AxesPainter {
     const double w = legendWidth();
     const double h = row * static_cast<double>(entries.size()) + 0.6 * font_px;
     const double inset = 0.6 * font_px;
-    double lx = px0 + pw - w - inset, ly = py0 + inset;
-    switch (ax.legend_) {
-      case LegendPosition::UpperLeft:
-        lx = px0 + inset;
-        break;
-      case LegendPosition::LowerRight:
+    auto corner = [&](LegendPosition pos, double& lx, double& ly) {
+      lx = px0 + pw - w - inset;
+      ly = py0 + inset;
+      if (pos == LegendPosition::UpperLeft || pos == LegendPosition::LowerLeft) lx = px0 + inset;
+      if (pos == LegendPosition::LowerRight || pos == LegendPosition::LowerLeft)
         ly = py0 + ph - h - inset;
-        break;
-      case LegendPosition::LowerLeft:
-        lx = px0 + inset;
-        ly = py0 + ph - h - inset;
-        break;
-      case LegendPosition::OutsideRight:
-        lx = px0 + pw + inset;
-        break;
-      default:
-        break;
+      if (pos == LegendPosition::OutsideRight) lx = px0 + pw + inset;
+    };
+    double lx = 0, ly = 0;
+    LegendPosition pos = ax.legend_;
+    if (pos == LegendPosition::Best) {
+      double best = std::numeric_limits<double>::infinity();
+      for (LegendPosition c : {LegendPosition::UpperRight, LegendPosition::UpperLeft,
+                               LegendPosition::LowerRight, LegendPosition::LowerLeft}) {
+        corner(c, lx, ly);
+        const double cost = dataUnder(lx, ly, w, h);
+        if (cost < best - 1e-9) {
+          best = cost;
+          pos = c;
+        }
+      }
     }
+    corner(pos, lx, ly);
     cairo_rectangle(cr, lx, ly, w, h);
     cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
     cairo_fill_preserve(cr);
@@ -773,6 +874,31 @@ void Figure::savePng(const std::string& path) const {
     throw InputError(path + ": cannot write the PNG: " + cairo_status_to_string(st));
   }
   commit(tmp, path);
+}
+
+RgbImage Figure::toImage() const {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
+  checkSurface(s, "", "figure");
+  cairo_t* cr = cairo_create(s);
+  draw(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(s);
+  RgbImage img(width_, height_);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < height_; ++y) {
+    // RGB24 is a native-endian 32-bit word 0x00RRGGBB per pixel.
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < width_; ++x) {
+      const std::uint32_t v = row[x];
+      img.at(x, y) = {static_cast<std::uint8_t>((v >> 16) & 0xff),
+                      static_cast<std::uint8_t>((v >> 8) & 0xff),
+                      static_cast<std::uint8_t>(v & 0xff)};
+    }
+  }
+  cairo_surface_destroy(s);
+  return img;
 }
 
 void Figure::saveSvg(const std::string& path) const {

@@ -5,6 +5,8 @@
 #include <variant>
 #include <vector>
 
+#include "render/image.h"
+
 namespace exsim {
 
 // A small 2D plotting helper on Cairo for exsim's figures: a Figure holds Axes (a grid of
@@ -72,8 +74,16 @@ struct BarStyle {
   double cap_px = 6.0;
 };
 
-/// Where an axes places its legend.
-enum class LegendPosition { None, UpperRight, UpperLeft, LowerRight, LowerLeft, OutsideRight };
+/// Where an axes places its legend; Best picks the inside corner that covers the least data.
+enum class LegendPosition {
+  None,
+  Best,
+  UpperRight,
+  UpperLeft,
+  LowerRight,
+  LowerLeft,
+  OutsideRight
+};
 
 /// One series of a grouped bar chart.
 struct BarSeries {
@@ -123,6 +133,9 @@ class Axes {
   void vline(double x, const LineStyle& style = {});
   /// Text anchored at its lower-left corner at data point (x, y).
   void text(double x, double y, std::string text, PlotColor color = {}, double size_px = 0.0);
+  /// An RGB image (row 0 at the top) stretched over the data rectangle [x0, x1] x [y0, y1]
+  /// (e.g. a map under trajectories); sharp pixels when enlarged, filtered when shrunk.
+  void image(std::shared_ptr<const RgbImage> image, double x0, double y0, double x1, double y1);
 
   /// The data limits the axes will draw (fitted or fixed): {x_lo, x_hi, y_lo, y_hi}, before
   /// the equal-aspect growth.
@@ -162,7 +175,11 @@ class Axes {
     PlotColor color;
     double size_px;
   };
-  using Item = std::variant<Line, Scatter, Band, Polygon, Bars, RefLine, Text>;
+  struct Image {
+    std::shared_ptr<const RgbImage> image;
+    double x0, y0, x1, y1;
+  };
+  using Item = std::variant<Line, Scatter, Band, Polygon, Bars, RefLine, Text, Image>;
 
   std::vector<Item> items_;
   std::string title_, xlabel_, ylabel_;
@@ -209,6 +226,8 @@ class Figure {
   void savePng(const std::string& path) const;
   void saveSvg(const std::string& path) const;
   void savePdf(const std::string& path) const;
+  /// Renders the figure into an RGB raster of width() x height() (e.g. a video frame).
+  RgbImage toImage() const;
 
  private:
   void draw(void* cairo_context) const;
