@@ -2,25 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace exsim {
 
+namespace {
+
+// Squared distance from p to the interval [a, a + len] (0 inside).
+double gap(double p, double a, double len) {
+  const double d = std::max({a - p, 0.0, p - (a + len)});
+  return d * d;
+}
+
+}  // namespace
+
 bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {
   const GridGeometry& g = truth.geometry();
+  const double res = g.resolution;
   const double r2 = radius_m * radius_m;
-  const Cell lo = g.toCell(center.x - radius_m, center.y - radius_m);
-  const Cell hi = g.toCell(center.x + radius_m, center.y + radius_m);
-  for (int y = lo.y; y <= hi.y; ++y) {
-    // Distance from the centre to the row's band [y0, y1], then per cell to [x0, x1].
-    const double y0 = g.origin_y + y * g.resolution;
-    const double dy = std::max({y0 - center.y, 0.0, center.y - (y0 + g.resolution)});
-    if (dy * dy >= r2) continue;
-    for (int x = lo.x; x <= hi.x; ++x) {
-      const double x0 = g.origin_x + x * g.resolution;
-      const double dx = std::max({x0 - center.x, 0.0, center.x - (x0 + g.resolution)});
-      if (dx * dx + dy * dy >= r2) continue;
-      const Cell c{x, y};
-      if (!g.contains(c) || truth.at(c) == CellState::Occupied) return true;
+  if (!(radius_m > 0.0)) return false;
+  const int row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
+  const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
+  const auto* cells = reinterpret_cast<const unsigned char*>(truth.data().data());
+  for (int y = row_lo; y <= row_hi; ++y) {
+    const double dy2 = gap(center.y, g.origin_y + y * res, res);
+    if (dy2 >= r2) continue;
+    // The cells of this row that overlap the disc form one run around the centre: those whose
+    // x interval meets (cx - w, cx + w). The floor() ends are widened by one cell and the
+    // cells near them decided by the exact test, so rounding cannot add or drop a cell.
+    const double w = std::sqrt(r2 - dy2);
+    int lo = static_cast<int>(std::floor((center.x - w - g.origin_x) / res)) - 1;
+    int hi = static_cast<int>(std::floor((center.x + w - g.origin_x) / res)) + 1;
+    auto overlaps = [&](int x) { return gap(center.x, g.origin_x + x * res, res) + dy2 < r2; };
+    while (lo <= hi && !overlaps(lo)) ++lo;
+    while (hi >= lo && !overlaps(hi)) --hi;
+    if (lo > hi) continue;
+    // Any overlapping cell outside the grid counts as occupied.
+    if (y < 0 || y >= g.height || lo < 0 || hi >= g.width) return true;
+    const unsigned char* row =
+        cells + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
+    if (std::memchr(row + lo, static_cast<int>(CellState::Occupied),
+                    static_cast<std::size_t>(hi - lo + 1))) {
+      return true;
     }
   }
   return false;

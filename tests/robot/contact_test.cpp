@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 namespace exsim {
 namespace {
 
@@ -55,6 +58,52 @@ TEST(Contact, FreeGridHasNoContact) {
   t.at(g.toCell(0.345, 0.0)) = CellState::Occupied;  // cell [0.34, 0.35) x [0, 0.01)
   EXPECT_TRUE(discOverlapsOccupied(t, {0.0, 0.0}, 0.35));
   EXPECT_FALSE(discOverlapsOccupied(t, {-0.02, 0.0}, 0.35));
+}
+
+// Every cell of the grid tested one by one, plus the outside: a disc overlaps an outside cell
+// exactly when its centre is outside or it reaches strictly beyond an edge of the grid.
+bool bruteForce(const TruthMap& t, Vec2 c, double r) {
+  const GridGeometry& g = t.geometry();
+  const double x0 = g.origin_x, y0 = g.origin_y, x1 = x0 + g.widthM(), y1 = y0 + g.heightM();
+  if (r <= 0.0) return false;
+  if (c.x - r < x0 || c.x + r > x1 || c.y - r < y0 || c.y + r > y1) return true;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (t.at({x, y}) != CellState::Occupied) continue;
+      const double ax = g.origin_x + x * g.resolution, ay = g.origin_y + y * g.resolution;
+      const double dx = std::max({ax - c.x, 0.0, c.x - ax - g.resolution});
+      const double dy = std::max({ay - c.y, 0.0, c.y - ay - g.resolution});
+      if (dx * dx + dy * dy < r * r) return true;
+    }
+  }
+  return false;
+}
+
+TEST(Contact, MatchesBruteForceOnRandomDiscs) {
+  std::mt19937_64 rng(7);
+  auto uniform = [&](double a, double b) {
+    return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.origin_x = -1.0;
+  g.origin_y = -0.5;
+  g.width = 30;
+  g.height = 25;
+  TruthMap t(g, CellState::Free);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (rng() % 40 == 0) t[i] = CellState::Occupied;
+  }
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 c{uniform(-1.5, 2.5), uniform(-1.0, 2.5)};
+    const double r = uniform(0.0, 0.5);
+    const bool expected = bruteForce(t, c, r);
+    ASSERT_EQ(discOverlapsOccupied(t, c, r), expected) << c.x << " " << c.y << " r " << r;
+    (expected ? hits : misses)++;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(misses, 300);
 }
 
 }  // namespace
