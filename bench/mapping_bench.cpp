@@ -57,12 +57,17 @@ std::vector<Vec2> poses() {
   return out;
 }
 
-ScannerConfig scanner() { return scannerPreset("vz400"); }
+ScannerConfig scanner() {
+  return scannerPreset("vz400");
+}
 
-MappingConfig mapping() { return MappingConfig{}; }
+MappingConfig mapping() {
+  return MappingConfig{};
+}
 
 // One revolution (360 beams) from 'p' into 'map'; returns cells visited and changed.
-std::pair<std::size_t, std::size_t> revolution(KnowledgeMap& map, Vec2 p, const RotatingScanner& s) {
+std::pair<std::size_t, std::size_t> revolution(KnowledgeMap& map, Vec2 p,
+                                               const RotatingScanner& s) {
   std::size_t visited = 0, changed = 0;
   for (int k = 0; k < s.beamsPerRevolution(); ++k) {
     const BeamResult r = map.scanBeam(hall(), p, s.beamAngle(k), s.config());
@@ -104,10 +109,86 @@ void BM_MarkBeams_Steady(benchmark::State& state) {
     visited += v;
     changed += c;
   }
-  state.counters["cells"] = benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
   state.counters["changed"] = static_cast<double>(changed);
 }
 BENCHMARK(BM_MarkBeams_Steady)->Unit(benchmark::kMillisecond);
+
+// (a'') Steady state with new angles: each revolution starts a fraction of a step later, as
+// when the scanner keeps turning while the robot drives, so beams keep finding a few cells.
+std::pair<std::size_t, std::size_t> revolutionAt(KnowledgeMap& map, Vec2 p,
+                                                 const RotatingScanner& s, double phase) {
+  std::size_t visited = 0, changed = 0;
+  for (int k = 0; k < s.beamsPerRevolution(); ++k) {
+    const BeamResult r = map.scanBeam(hall(), p, phase + s.beamAngle(k), s.config());
+    visited += r.visited;
+    changed += r.changed;
+  }
+  return {visited, changed};
+}
+
+std::size_t bareRevolutionAt(std::vector<std::uint8_t>& bytes, Vec2 p, const RotatingScanner& s,
+                             double phase) {
+  const TruthMap& t = hall();
+  const GridGeometry& g = t.geometry();
+  const CellState* truth = t.data().data();
+  std::uint8_t* out = bytes.data();
+  std::size_t visited = 0;
+  for (int k = 0; k < s.beamsPerRevolution(); ++k) {
+    const Cell b = beamEndCell(g, p, phase + s.beamAngle(k), s.config().max_range_m);
+    const WalkResult r = walkGridLine(g, g.toCell(p), b, [&](std::size_t i, int, int, int) {
+      const bool occ = truth[i] == CellState::Occupied;
+      out[i] = occ ? 2 : 1;
+      return !occ;
+    });
+    visited += static_cast<std::size_t>(r.steps);
+  }
+  return visited;
+}
+
+double phaseOf(std::size_t i) {
+  return 0.0064 * static_cast<double>(i % 997) * 0.017453292519943295;
+}
+
+void BM_MarkBeams_NewAngles(benchmark::State& state) {
+  const RotatingScanner s(scanner());
+  const auto ps = poses();
+  KnowledgeMap map(hall().geometry(), mapping());
+  std::size_t i = 0;
+  for (int rep = 0; rep < 2; ++rep)
+    for (Vec2 p : ps) revolutionAt(map, p, s, phaseOf(i++));
+  std::size_t visited = 0, changed = 0, n = 0;
+  for (auto _ : state) {
+    const auto [v, c] = revolutionAt(map, ps[i % ps.size()], s, phaseOf(i));
+    ++i;
+    ++n;
+    visited += v;
+    changed += c;
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["changed_per_rev"] = static_cast<double>(changed) / static_cast<double>(n);
+}
+BENCHMARK(BM_MarkBeams_NewAngles)->Unit(benchmark::kMillisecond);
+
+void BM_BareBresenham_NewAngles(benchmark::State& state) {
+  const RotatingScanner s(scanner());
+  const auto ps = poses();
+  std::vector<std::uint8_t> bytes(hall().size(), 0);
+  std::size_t i = 0;
+  for (int rep = 0; rep < 2; ++rep)
+    for (Vec2 p : ps) bareRevolutionAt(bytes, p, s, phaseOf(i++));
+  std::size_t visited = 0;
+  for (auto _ : state) {
+    visited += bareRevolutionAt(bytes, ps[i % ps.size()], s, phaseOf(i));
+    ++i;
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareBresenham_NewAngles)->Unit(benchmark::kMillisecond);
 
 // (b) The bare loop over the same beams (also warmed up).
 void BM_BareBresenham_Steady(benchmark::State& state) {
@@ -120,7 +201,8 @@ void BM_BareBresenham_Steady(benchmark::State& state) {
     visited += bareRevolution(bytes, ps[i++ % ps.size()], s);
     benchmark::DoNotOptimize(bytes.data());
   }
-  state.counters["cells"] = benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareBresenham_Steady)->Unit(benchmark::kMillisecond);
 
@@ -140,7 +222,8 @@ void BM_MarkBeams_FirstRevolution(benchmark::State& state) {
     map.reset();
     state.ResumeTiming();
   }
-  state.counters["cells"] = benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
   state.counters["changed_per_rev"] =
       benchmark::Counter(static_cast<double>(changed), benchmark::Counter::kAvgIterations);
 }
@@ -158,7 +241,8 @@ void BM_BareBresenham_FirstRevolution(benchmark::State& state) {
     visited += bareRevolution(bytes, p, s);
     benchmark::DoNotOptimize(bytes.data());
   }
-  state.counters["cells"] = benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareBresenham_FirstRevolution)->Unit(benchmark::kMillisecond)->Iterations(8);
 
@@ -168,7 +252,8 @@ void BM_UpdatePerChangedCell(benchmark::State& state) {
   const RotatingScanner s(scanner());
   const Vec2 p = poses()[0];
   std::vector<BeamTrace> traces(static_cast<std::size_t>(s.beamsPerRevolution()));
-  for (int k = 0; k < s.beamsPerRevolution(); ++k) traceBeam(hall(), p, s.beamAngle(k), s.config(), traces[k]);
+  for (int k = 0; k < s.beamsPerRevolution(); ++k)
+    traceBeam(hall(), p, s.beamAngle(k), s.config(), traces[k]);
   std::size_t changed = 0, obstacles = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -180,8 +265,9 @@ void BM_UpdatePerChangedCell(benchmark::State& state) {
     map.reset();
     state.ResumeTiming();
   }
-  state.counters["ns_per_changed"] = benchmark::Counter(
-      static_cast<double>(changed) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_changed"] =
+      benchmark::Counter(static_cast<double>(changed) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["obstacles_per_rev"] =
       benchmark::Counter(static_cast<double>(obstacles), benchmark::Counter::kAvgIterations);
 }

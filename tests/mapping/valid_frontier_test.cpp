@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -129,6 +130,43 @@ TEST(ValidFrontier, RulePartsCanBeSwitchedOff) {
     map.scanBeam(truth, {3.1, 2.1}, scanner.beamAngle(k), scanner.config());
   EXPECT_EQ(validFrontierCells(map).size(), map.frontierCells().size());
   EXPECT_EQ(map.unknownSquareSideCells(), 0);
+}
+
+}  // namespace
+}  // namespace exsim
+
+namespace exsim {
+namespace {
+
+TEST(FrontierRegions, EightConnectedComponentsWithCentroids) {
+  GridGeometry g;
+  g.width = 20;
+  g.height = 20;
+  g.origin_x = -1.0;
+  g.origin_y = 2.0;
+  MappingConfig mc;
+  mc.robot_radius_m = 0.01;
+  mc.frontier.require_passable = false;
+  mc.frontier.min_unknown_block_m = 0.0;  // every frontier cell is valid
+  KnowledgeMap m(g, mc);
+  m.markFree(g.index({2, 2}));    // frontier: its 4 neighbours, one diamond = one region
+  m.markFree(g.index({10, 10}));  // a second diamond
+  m.markFree(g.index({12, 10}));  // shares (11,10) with it: same region, 7 cells
+  const auto regions = validFrontierRegions(m);
+  ASSERT_EQ(regions.size(), 2u);
+  EXPECT_EQ(regions[0].cells.size(), 4u);
+  EXPECT_NEAR(regions[0].centroid_x, -1.0 + 0.025, 1e-12);  // centre of cell (2,2)
+  EXPECT_NEAR(regions[0].centroid_y, 2.0 + 0.025, 1e-12);
+  EXPECT_EQ(regions[1].cells.size(), 7u);
+  // Cells (9,10) (11,10) (13,10) (10,9) (10,11) (12,9) (12,11): mean x = 11, mean y = 10.
+  EXPECT_NEAR(regions[1].centroid_x, -1.0 + 0.115, 1e-12);
+  EXPECT_NEAR(regions[1].centroid_y, 2.0 + 0.105, 1e-12);
+  EXPECT_TRUE(std::is_sorted(regions[1].cells.begin(), regions[1].cells.end()));
+  // Diagonal contact is enough: (5,5) and (6,6) free give diamonds touching at (5,6)/(6,5).
+  KnowledgeMap d(g, mc);
+  d.markFree(g.index({5, 5}));
+  d.markFree(g.index({6, 6}));
+  EXPECT_EQ(validFrontierRegions(d).size(), 1u);
 }
 
 }  // namespace
