@@ -161,14 +161,14 @@ std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec) {
   return runs;
 }
 
-namespace {
-
 std::string runDirName(const ExperimentRun& r) {
   std::string map = fs::path(r.map).stem().string();
   char buf[32];
   std::snprintf(buf, sizeof buf, "%03d", r.start_index);
   return map + "__" + r.strategy + "__" + buf;
 }
+
+namespace {
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
@@ -211,6 +211,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.exploration_time_s = j.at("exploration_time_s").get<double>();
     m.explored_area_m2 = j.at("explored_area_m2").get<double>();
     m.coverage = j.at("coverage").get<double>();
+    m.swept_coverage = j.value("swept_coverage", m.coverage);
     m.stops = j.at("stops").get<int>();
     m.replans = j.at("replans").get<int>();
     for (int i = 0; i < kReplanReasonCount; ++i) {
@@ -232,8 +233,10 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
   if (with_series) {
     for (const auto& c : readCsv(run_dir + "/timeline.csv")) {
       if (c.size() < 5) continue;
-      r.timeline.push_back({std::stod(c[0]), std::stod(c[1]), std::stod(c[2]), std::stod(c[3]),
-                            static_cast<std::size_t>(std::stoull(c[4]))});
+      TimelineSample t{std::stod(c[0]), std::stod(c[1]), std::stod(c[2]), std::stod(c[3]),
+                       static_cast<std::size_t>(std::stoull(c[4]))};
+      t.swept_coverage = c.size() > 5 ? std::stod(c[5]) : t.coverage;
+      r.timeline.push_back(t);
     }
     for (const auto& c : readCsv(run_dir + "/trajectory.csv")) {
       if (c.size() < 7) continue;
@@ -414,7 +417,8 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   std::ostringstream os;
   os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,"
-        "explored_area_m2,coverage,stops,replans,fallbacks,contacts,time_stopped_s,time_driving_s,"
+        "explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,contacts,time_stopped_s,"
+        "time_driving_s,"
         "time_turning_s,"
         "max_wheel_speed_mps,beams,planning_wall_s,wall_s\n";
   for (const auto& rec : records) {
@@ -424,10 +428,11 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
        << rec.run.start_index << ',' << (r.has_seed ? std::to_string(r.seed) : std::string()) << ','
        << f6(r.start.x) << ',' << f6(r.start.y) << ',' << f6(r.start.theta) << ','
        << runStatusName(r.status) << ',' << f6(m.path_length_m) << ',' << f6(m.exploration_time_s)
-       << ',' << f6(m.explored_area_m2) << ',' << f6(m.coverage) << ',' << m.stops << ','
-       << m.replans << ',' << m.fallbacks << ',' << m.contacts << ',' << f6(m.time_stopped_s) << ','
-       << f6(m.time_driving_s) << ',' << f6(m.time_turning_s) << ',' << f6(m.max_wheel_speed_mps)
-       << ',' << m.beams << ',' << f6(m.planning_wall_s) << ',' << f6(m.wall_s) << '\n';
+       << ',' << f6(m.explored_area_m2) << ',' << f6(m.coverage) << ',' << f6(m.swept_coverage)
+       << ',' << m.stops << ',' << m.replans << ',' << m.fallbacks << ',' << m.contacts << ','
+       << f6(m.time_stopped_s) << ',' << f6(m.time_driving_s) << ',' << f6(m.time_turning_s) << ','
+       << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.planning_wall_s) << ','
+       << f6(m.wall_s) << '\n';
   }
   return os.str();
 }

@@ -47,6 +47,9 @@ struct ExperimentRun {
 /// The runs in canonical order: map, then start, then strategy.
 std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec);
 
+/// The run's directory name under out_dir/runs/: "<map stem>__<strategy>__<start, 3 digits>".
+std::string runDirName(const ExperimentRun& run);
+
 /// The seed of start 'start_index' on map 'map' (splitmix64 of the base seed and both).
 std::uint64_t startSeed(std::uint64_t base_seed, const std::string& map, int start_index);
 

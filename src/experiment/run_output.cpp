@@ -57,6 +57,7 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["exploration_time_s"] = m.exploration_time_s;
   j["explored_area_m2"] = m.explored_area_m2;
   j["coverage"] = m.coverage;
+  j["swept_coverage"] = m.swept_coverage;
   j["stops"] = m.stops;
   j["replans"] = m.replans;
   nlohmann::ordered_json reasons;
@@ -106,10 +107,10 @@ void writeRunDirectory(const std::string& dir, const RunResult& r, const SimConf
   }
   writeFileAtomically(dir + "/trajectory.csv", traj.str());
   std::ostringstream tl;
-  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells\n";
+  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage\n";
   for (const auto& s : r.timeline) {
     tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
-       << num(s.coverage) << ',' << s.frontier_cells << '\n';
+       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << '\n';
   }
   writeFileAtomically(dir + "/timeline.csv", tl.str());
   std::ostringstream ev;

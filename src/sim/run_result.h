@@ -34,6 +34,10 @@ struct RunMetrics {
   double explored_area_m2 = 0.0;
   /// Known free cells over the free cells of the truth component holding the start.
   double coverage = 0.0;
+  /// Free cells of that component lying in a swept block: a block (side: half the valid-frontier
+  /// square) holding at least one known cell. Between 1 degree beams single cells stay unknown;
+  /// at the robot's scale they are explored, and this measures it.
+  double swept_coverage = 0.0;
   /// Stop-and-scan halts at goals (the initial scan is not counted).
   int stops = 0;
   /// Plans made, in total and per reason (index: ReplanReason).
@@ -71,6 +75,7 @@ struct TimelineSample {
   double explored_area_m2 = 0.0;
   double coverage = 0.0;
   std::size_t frontier_cells = 0;
+  double swept_coverage = 0.0;
 };
 
 /// One row of events.csv.

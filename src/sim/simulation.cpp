@@ -91,6 +91,22 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
   start_component_ = world_->component.at(sc);
   start_component_size_ = world_->component_size[static_cast<std::size_t>(start_component_)];
   progress_anchor_ = {start.x, start.y};
+  const int side = knowledge_.blockSideCells();
+  if (side > 0) {
+    const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
+                    static_cast<std::size_t>(knowledge_.blocksY());
+    component_free_in_block_.assign(nb, 0);
+    block_area_.assign(nb, 0);
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        const std::size_t b =
+            static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
+            static_cast<std::size_t>(x / side);
+        ++block_area_[b];
+        if (world_->component.at({x, y}) == start_component_) ++component_free_in_block_[b];
+      }
+    }
+  }
   if (record_.trajectory_decimation < 1) record_.trajectory_decimation = 1;
   // Every strategy begins with a stationary full revolution.
   startScan(false);
@@ -120,11 +136,26 @@ void Simulation::end(RunStatus status) {
   status_ = status;
   metrics_.exploration_time_s = time_s_;
   metrics_.coverage = coverage();
+  metrics_.swept_coverage = sweptCoverage();
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                               std::pow(world_->truth.geometry().resolution, 2);
   metrics_.fallbacks = follower_.stats().fallbacks;
   events_.push_back({time_s_, "end", runStatusName(status)});
   recordTimeline();
+}
+
+double Simulation::sweptCoverage() const {
+  if (component_free_in_block_.empty() || start_component_size_ == 0) return coverage();
+  std::size_t swept = 0;
+  const int bx = knowledge_.blocksX();
+  for (std::size_t b = 0; b < component_free_in_block_.size(); ++b) {
+    if (component_free_in_block_[b] == 0) continue;
+    const int x = static_cast<int>(b % static_cast<std::size_t>(bx)),
+              y = static_cast<int>(b / static_cast<std::size_t>(bx));
+    if (static_cast<std::uint32_t>(knowledge_.unknownInBlock(x, y)) < block_area_[b])
+      swept += component_free_in_block_[b];
+  }
+  return static_cast<double>(swept) / static_cast<double>(start_component_size_);
 }
 
 double Simulation::coverage() const {
@@ -140,6 +171,7 @@ void Simulation::recordTimeline() {
   s.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                        std::pow(world_->truth.geometry().resolution, 2);
   s.coverage = coverage();
+  s.swept_coverage = sweptCoverage();
   s.frontier_cells = knowledge_.frontierCells().size();
   timeline_.push_back(s);
 }
@@ -159,10 +191,14 @@ void Simulation::plan(ReplanReason reason) {
     goal_ = r.goal;
     goal_frontier_ = r.frontier;
     grid_path_ = r.path;
-    path_ = smoothPath(
-                r.path, g, [this, &g](Cell c) { return knowledge_.isTraversable(g.index(c)); },
-                config_.smoothing)
-                .path;
+    path_ =
+        smoothPath(
+            r.path, g,
+            [this, &g](Cell c) {
+              return plannerTraversable(knowledge_, g.index(c), config_.search.cross_thin_unknown);
+            },
+            config_.smoothing)
+            .path;
     if (path_.empty()) {
       // A one-cell path: the robot is at its goal already; aim at the goal cell's centre.
       const Vec2 c = g.cellCenter(r.goal);
@@ -197,7 +233,9 @@ bool Simulation::pathBlocked() {
   for (double s = follower_.abscissa(); s <= path_.length(); s += step) {
     const Vec2 p = path_.sample(s).position;
     const Cell c = g.toCell(p.x, p.y);
-    if (!g.contains(c) || !knowledge_.isTraversable(g.index(c))) return true;
+    if (!g.contains(c) ||
+        !plannerTraversable(knowledge_, g.index(c), config_.search.cross_thin_unknown))
+      return true;
   }
   return false;
 }
@@ -289,14 +327,20 @@ bool Simulation::step() {
   wheels = limitWheelSpeeds(wheels, wheels_, config_.robot, dt_);
   const Pose2 next = integrateTwist(pose_, wheelsToTwist(wheels, config_.robot.half_axle_m), dt_);
   if (discOverlapsOccupied(world_->truth, {next.x, next.y}, config_.robot.radius_m)) {
-    ++metrics_.contacts;
-    contact_event_ = true;
+    // The body would touch the truth: the robot stays where it is. One contact is counted
+    // (and one replan forced) per episode; the episode ends once the robot moves freely.
+    if (!in_contact_) {
+      ++metrics_.contacts;
+      contact_event_ = true;
+      events_.push_back({time_s_, "contact", fmt("x=%.3f y=%.3f", next.x, next.y)});
+    }
+    in_contact_ = true;
     wheels = {0.0, 0.0};
     mode = RobotMode::Stopped;
-    follower_.clearPath();
-    events_.push_back({time_s_, "contact", fmt("x=%.3f y=%.3f", next.x, next.y)});
   } else {
-    metrics_.path_length_m += std::abs(0.5 * (wheels.left + wheels.right)) * dt_;
+    const double u = 0.5 * (wheels.left + wheels.right);
+    metrics_.path_length_m += std::abs(u) * dt_;
+    if (std::abs(u) > 1e-9) in_contact_ = false;
     pose_ = next;
   }
   wheels_ = wheels;

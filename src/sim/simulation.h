@@ -86,6 +86,7 @@ class Simulation {
   void recordTimeline();
   void end(RunStatus status);
   double coverage() const;
+  double sweptCoverage() const;
 
   std::shared_ptr<const World> world_;
   SimConfig config_;
@@ -119,6 +120,7 @@ class Simulation {
 
   // Events carried to the next decision.
   bool contact_event_ = false;
+  bool in_contact_ = false;
   bool goal_reached_event_ = false;
   bool follow_failed_event_ = false;
   bool scan_finished_event_ = false;
@@ -137,6 +139,9 @@ class Simulation {
   std::int32_t start_component_ = -1;
   std::size_t start_component_size_ = 0;
   std::size_t known_free_in_component_ = 0;
+  // Per knowledge-map block: free cells of the start component, and cells inside the grid.
+  std::vector<std::uint32_t> component_free_in_block_;
+  std::vector<std::uint32_t> block_area_;
 
   RunMetrics metrics_;
   std::vector<TrajectorySample> trajectory_;
