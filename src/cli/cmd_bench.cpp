@@ -3,12 +3,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "cli/commands.h"
 #include "experiment/experiment.h"
+#include "experiment/report.h"
+#include "experiment/run_output.h"
 #include "grid/error.h"
+#include "render/figures.h"
 
 namespace exsim::cli {
 
@@ -28,6 +33,7 @@ void addBenchCommands(CLI::App& app) {
     std::string file, out;
     int jobs = 0;
     bool resume = false;
+    bool no_figures = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* bench = app.add_subcommand(
@@ -39,10 +45,19 @@ void addBenchCommands(CLI::App& app) {
   bench->add_option("--out", a->out, "Output directory (default: results/<file stem>)");
   bench->add_flag("--resume", a->resume,
                   "Skip runs already finished in --out (after an interrupted bench)");
+  bench->add_flag("--no-figures", a->no_figures, "Do not draw DIR/figures/ after the runs");
   bench->callback([a] {
     const ExperimentSpec spec = loadExperiment(a->file);
     const std::string out =
         a->out.empty() ? "results/" + std::filesystem::path(a->file).stem().string() : a->out;
+    // The experiment file travels with the results, so that exsim report can rebuild from DIR.
+    {
+      std::ifstream in(a->file);
+      std::stringstream text;
+      text << in.rdbuf();
+      writeFileAtomically((std::filesystem::path(out) / "experiment.yaml").string(),
+                          experimentFileCopy(spec, text.str()));
+    }
     BenchOptions options;
     options.jobs = a->jobs;
     options.resume = a->resume;
@@ -74,6 +89,12 @@ void addBenchCommands(CLI::App& app) {
     const auto records = runExperiment(spec, out, options);
     std::cout << summaryTable(summarize(spec, records));
     std::cout << "exsim: wrote " << out << "/runs.csv and " << out << "/summary.csv\n";
+    if (!a->no_figures) {
+      const auto figures =
+          writeExperimentFigures(readExperimentResults(spec, out), out + "/figures");
+      std::cout << "exsim: wrote " << figures.size() << " figure files to " << out
+                << "/figures (exsim report " << out << " writes the report)\n";
+    }
   });
 }
 

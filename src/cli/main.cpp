@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   exsim::cli::addFollowCommands(app);
   exsim::cli::addRunCommands(app);
   exsim::cli::addBenchCommands(app);
+  exsim::cli::addReportCommands(app);
   exsim::cli::addViewCommands(app);
   try {
     app.parse(argc, argv);
