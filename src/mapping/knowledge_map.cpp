@@ -27,8 +27,11 @@ void describeParameters(FrontierConfig& c, ParameterList& out) {
   out.push_back({"frontier.require_passable", &c.require_passable,
                  "a valid frontier cell has no known obstacle within the robot radius"});
   out.push_back({"frontier.min_unknown_block_m", &c.min_unknown_block_m,
-                 "side of the all-unknown block a valid frontier must border [m]; 0 = off", 0.0,
+                 "side B of the all-unknown square behind a valid frontier cell [m]; 0 = off", 0.0,
                  100.0});
+  out.push_back({"frontier.exact_unknown_square", &c.exact_unknown_square,
+                 "true: a B x B all-unknown square with the cell at a corner; false: one of the "
+                 "3 x 3 aligned B-blocks around it (coarser)"});
 }
 
 KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& config)
@@ -126,16 +129,30 @@ inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
 void KnowledgeMap::flushFree() {
   // The frontier index is large and touched a row apart along steep beams: cache misses
   // dominate, so fetch the lines a few cells ahead (the beam's cells are all known here).
-  constexpr std::size_t kAhead = 8;
+  // Two stages: the per-cell lines kAhead cells ahead, then (once that index is in cache) the
+  // frontier vector slot a removal will write.
+  constexpr std::size_t kAhead = 16;
+  constexpr std::size_t kSlot = 6;
   const std::size_t n = pending_.size();
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
   const std::size_t size = frontier_pos_.size();
+  const CellState* st = states_.data().data();
   for (std::size_t k = 0; k < n; ++k) {
     if (k + kAhead < n) {
       const std::size_t j = pending_[k + kAhead].i;
       __builtin_prefetch(&frontier_pos_[j]);
-      if (j >= w) __builtin_prefetch(&frontier_pos_[j - w]);
-      if (j + w < size) __builtin_prefetch(&frontier_pos_[j + w]);
+      if (j >= w) {
+        __builtin_prefetch(&frontier_pos_[j - w]);
+        __builtin_prefetch(st + (j - w));
+      }
+      if (j + w < size) {
+        __builtin_prefetch(&frontier_pos_[j + w]);
+        __builtin_prefetch(st + (j + w));
+      }
+    }
+    if (k + kSlot < n) {
+      const std::uint32_t p = frontier_pos_[pending_[k + kSlot].i];
+      if (p != kNoPos && p < frontier_.size()) __builtin_prefetch(&frontier_[p]);
     }
     fixFrontierAround(pending_[k].i, pending_[k].x, pending_[k].y);
   }
@@ -163,12 +180,26 @@ void KnowledgeMap::stampObstacle(int x, int y) {
     if (yy < 0 || yy >= h) continue;
     const int x0 = std::max(0, x - sp.half);
     const int x1 = std::min(w - 1, x + sp.half);
-    const std::size_t base = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    std::uint16_t* row = c + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    const CellState* srow = s + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    // Only a cell with no obstacle near it yet can be traversable, so the states are read only
+    // where a counter is 0 (rare once an area's obstacles are known); the two counter loops
+    // vectorise.
+    if (!blocked) {
+      bool any_zero = false;
+      for (int xx = x0; xx <= x1; ++xx) any_zero |= row[xx] == 0;
+      if (any_zero) {
+        for (int xx = x0; xx <= x1; ++xx) {
+          if (row[xx] == 0 && srow[xx] == CellState::Free) {
+            blocked = true;
+            break;
+          }
+        }
+      }
+    }
     for (int xx = x0; xx <= x1; ++xx) {
-      const std::size_t j = base + static_cast<std::size_t>(xx);
-      const std::uint16_t v = c[j];
-      blocked |= (v == 0) & (s[j] == CellState::Free);
-      c[j] = static_cast<std::uint16_t>(v + (v != 0xFFFF));
+      const std::uint16_t v = row[xx];
+      row[xx] = static_cast<std::uint16_t>(v == 0xFFFF ? v : v + 1);
     }
   }
   if (blocked) ++blocked_version_;

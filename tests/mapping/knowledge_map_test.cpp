@@ -260,3 +260,43 @@ TEST(KnowledgeMapFrontier, SingleCellAndBorders) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+TEST(FrontierParameters, KeysSetTheFields) {
+  FrontierConfig c;
+  ParameterList params;
+  describeParameters(c, params);
+  setParameter(params, "frontier.require_passable", "false");
+  setParameter(params, "frontier.min_unknown_block_m", "0.5");
+  setParameter(params, "frontier.exact_unknown_square", "false");
+  EXPECT_FALSE(c.require_passable);
+  EXPECT_DOUBLE_EQ(c.min_unknown_block_m, 0.5);
+  EXPECT_FALSE(c.exact_unknown_square);
+  EXPECT_ANY_THROW(setParameter(params, "frontier.min_unknown_block_m", "-0.1"));
+}
+
+TEST(KnowledgeMapBlocks, BlockSides) {
+  GridGeometry g;
+  g.width = 100;
+  g.height = 50;
+  MappingConfig mc;  // B = 0.35 m = 35 cells
+  KnowledgeMap exact(g, mc);
+  EXPECT_EQ(exact.unknownSquareSideCells(), 35);
+  EXPECT_EQ(exact.blockSideCells(), 18);
+  EXPECT_EQ(exact.blocksX(), 6);  // ceil(100 / 18)
+  EXPECT_EQ(exact.blocksY(), 3);
+  EXPECT_EQ(exact.unknownInBlock(5, 2), 10 * 14);  // cut by the border: 100-90 by 50-36
+  mc.frontier.exact_unknown_square = false;
+  KnowledgeMap aligned(g, mc);
+  EXPECT_EQ(aligned.blockSideCells(), 35);
+  EXPECT_EQ(aligned.unknownInBlock(0, 0), 35 * 35);
+  aligned.markFree(g.index({3, 4}));
+  aligned.markOccupied(g.index({40, 4}));
+  EXPECT_EQ(aligned.unknownInBlock(0, 0), 35 * 35 - 1);
+  EXPECT_EQ(aligned.unknownInBlock(1, 0), 35 * 35 - 1);
+}
+
+}  // namespace
+}  // namespace exsim
