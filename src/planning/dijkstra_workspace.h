@@ -26,8 +26,8 @@ enum class SearchMark : std::uint8_t { Untouched = 0, Queued = 1, Settled = 2 };
 
 /// Reusable memory of the grid Dijkstra: one 32-bit distance per cell and the bucket queue.
 /// Nothing is reallocated per plan unless the grid size changes; starting a search resets
-/// only the cells the previous one reached. The field stays readable until the next search.
-
+/// only the bounding box of the cells the previous one reached. The field stays readable
+/// until the next search.
 ///
 /// No per-cell state besides the distance: a queue entry is live iff its bucket distance
 /// equals the cell's distance, and a cell is settled iff its distance is below the distance

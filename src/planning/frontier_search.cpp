@@ -31,30 +31,50 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                      res, ws);
 }
 
-bool isThinUnknown(const KnowledgeMap& map, std::size_t index) {
+namespace {
+
+bool blockNeighbourhoodHasNoFullBlock(const KnowledgeMap& map, int bx, int by) {
   const int b = map.blockSideCells();
-  const int sq = map.unknownSquareSideCells();
-  if (b <= 0 || sq <= 0 || map.state(index) != CellState::Unknown) return false;
-  const Cell c = map.geometry().cellAt(index);
   const int full = b * b;
-  int bx0, bx1, by0, by1;
-  if (map.config().frontier.exact_unknown_square) {
-    // Every all-unknown square of side sq holding this cell lies in the window
-    // [c - sq + 1, c + sq - 1] and holds a whole block (b = (sq + 1) / 2): with no fully
-    // unknown block wholly inside the window, the cell is in no such square.
-    const int lo_x = c.x - sq + 1, hi_x = c.x + sq - 1, lo_y = c.y - sq + 1, hi_y = c.y + sq - 1;
-    auto ceil_div = [b](int v) { return v >= 0 ? (v + b - 1) / b : -((-v) / b); };
-    auto floor_div = [b](int v) { return v >= 0 ? v / b : -((-v + b - 1) / b); };
-    bx0 = ceil_div(lo_x), bx1 = floor_div(hi_x + 1) - 1;
-    by0 = ceil_div(lo_y), by1 = floor_div(hi_y + 1) - 1;
-  } else {
-    // The aligned-block rule looks at the 3 x 3 blocks around the cell's block.
-    bx0 = c.x / b - 1, bx1 = c.x / b + 1, by0 = c.y / b - 1, by1 = c.y / b + 1;
-  }
-  for (int y = std::max(0, by0); y <= std::min(map.blocksY() - 1, by1); ++y)
-    for (int x = std::max(0, bx0); x <= std::min(map.blocksX() - 1, bx1); ++x)
+  for (int y = std::max(0, by - 1); y <= std::min(map.blocksY() - 1, by + 1); ++y)
+    for (int x = std::max(0, bx - 1); x <= std::min(map.blocksX() - 1, bx + 1); ++x)
       if (map.unknownInBlock(x, y) == full) return false;
   return true;
+}
+
+}  // namespace
+
+bool isThinUnknown(const KnowledgeMap& map, std::size_t index) {
+  const int b = map.blockSideCells();
+  if (b <= 0 || map.unknownSquareSideCells() <= 0 || map.state(index) != CellState::Unknown)
+    return false;
+  const Cell c = map.geometry().cellAt(index);
+  return blockNeighbourhoodHasNoFullBlock(map, c.x / b, c.y / b);
+}
+
+ThinUnknownMemo::ThinUnknownMemo(const KnowledgeMap& map) {
+  const int b = map.blockSideCells();
+  enabled_ = b > 0 && map.unknownSquareSideCells() > 0;
+  if (!enabled_) return;
+  block_of_x_.resize(static_cast<std::size_t>(map.geometry().width));
+  block_of_y_.resize(static_cast<std::size_t>(map.geometry().height));
+  for (std::size_t x = 0; x < block_of_x_.size(); ++x)
+    block_of_x_[x] = static_cast<std::uint32_t>(x / b);
+  for (std::size_t y = 0; y < block_of_y_.size(); ++y)
+    block_of_y_[y] = static_cast<std::uint32_t>(y / b);
+  blocks_x_ = static_cast<std::size_t>(map.blocksX());
+  state_.assign(blocks_x_ * static_cast<std::size_t>(map.blocksY()), 0);
+}
+
+bool ThinUnknownMemo::thin(const KnowledgeMap& map, int x, int y) {
+  if (!enabled_) return false;
+  const std::uint32_t bx = block_of_x_[static_cast<std::size_t>(x)],
+                      by = block_of_y_[static_cast<std::size_t>(y)];
+  // The map does not change during a search, so a block's answer is computed once.
+  std::uint8_t& s = state_[by * blocks_x_ + bx];
+  if (s == 0)
+    s = blockNeighbourhoodHasNoFullBlock(map, static_cast<int>(bx), static_cast<int>(by)) ? 1 : 2;
+  return s == 1;
 }
 
 void describeParameters(FrontierSearchConfig& config, ParameterList& out) {

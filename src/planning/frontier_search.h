@@ -26,8 +26,8 @@ namespace exsim {
 // literally) is then cut into radial strips that an 8-connected search without corner cutting
 // cannot leave, so frontiers a few metres away are unreachable after a stationary scan. By
 // default the planner also crosses *thin* unknown cells: unknown, no known occupied cell
-// within the robot radius, and in no all-unknown square of the valid-frontier rule (tested
-// with the map's unknown-block counts, conservatively), so never a valid frontier.
+// within the robot radius, and no fully unknown block of the valid-frontier rule among the
+// 3 x 3 blocks around it (so it is in no all-unknown square and never a valid frontier).
 
 /// Options of the closest-frontier search.
 struct FrontierSearchConfig {
@@ -99,7 +99,7 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
                                           static_cast<std::size_t>(view.width()) +
                                       static_cast<std::size_t>(c.x));
   };
-  if (!view.traversable(index(robot_cell))) {
+  if (!view.traversable(index(robot_cell), robot_cell.x, robot_cell.y)) {
     const Cell near = view.nearestTraversable(robot_cell, start_search_radius_cells);
     if (near.x < 0) {
       r.status = FrontierSearchStatus::NoTraversableStart;
@@ -126,10 +126,10 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
   return r;
 }
 
-/// True if 'index' is an unknown cell that lies in no all-unknown square of the valid-frontier
-/// rule: no fully unknown block (KnowledgeMap::blockSideCells) lies wholly within one square
-/// side of it (aligned-block rule: none among the 3 x 3 blocks around it). Always false when
-/// the unknown-square rule is off.
+/// True if 'index' is an unknown cell with no fully unknown block (KnowledgeMap::blockSideCells)
+/// among the 3 x 3 blocks around its own. Every all-unknown square of the valid-frontier rule
+/// that holds the cell holds such a block, so a thin cell is never a valid frontier. Always
+/// false when the unknown-square rule is off.
 bool isThinUnknown(const KnowledgeMap& map, std::size_t index);
 
 /// The planner's C-space: KnowledgeMap::isTraversable, or, if cross_thin_unknown, a thin
@@ -141,13 +141,35 @@ inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
          map.obstaclesWithinRadius(index) == 0 && isThinUnknown(map, index);
 }
 
+/// Per-search memo of isThinUnknown by block, with cell -> block lookups (no divisions in the
+/// search loop). Valid while the map does not change.
+struct ThinUnknownMemo {
+  explicit ThinUnknownMemo(const KnowledgeMap& map);
+  /// isThinUnknown for an unknown cell (x, y).
+  bool thin(const KnowledgeMap& map, int x, int y);
+
+ private:
+  std::vector<std::uint32_t> block_of_x_, block_of_y_;
+  std::vector<std::uint8_t> state_;  // per block: 0 not yet known, 1 thin, 2 not thin
+  std::size_t blocks_x_ = 0;
+  bool enabled_ = false;
+};
+
 /// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
   const KnowledgeMap* map = nullptr;
   bool cross_thin_unknown = true;
+  /// Optional memo (only used with cross_thin_unknown).
+  ThinUnknownMemo* memo = nullptr;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
-  bool traversable(std::size_t i) const { return plannerTraversable(*map, i, cross_thin_unknown); }
+  bool traversable(std::size_t i, int x, int y) const {
+    if (map->isTraversable(i)) return true;
+    if (!cross_thin_unknown || map->state(i) != CellState::Unknown ||
+        map->obstaclesWithinRadius(i) != 0)
+      return false;
+    return memo ? memo->thin(*map, x, y) : isThinUnknown(*map, i);
+  }
   bool goal(std::size_t i) const { return map->isValidFrontier(i); }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);

@@ -12,7 +12,7 @@ namespace exsim {
 
 // A search view is any type with:
 //   int width() const; int height() const;
-//   bool traversable(std::size_t index) const;  // the robot centre may be in this cell
+//   bool traversable(std::size_t index, int x, int y) const;  // robot centre may be in cell (x, y)
 //   bool goal(std::size_t index) const;         // a valid frontier cell (never traversable)
 // GridMask (planning/grid_mask.h) is the smallest one; KnowledgeMapView adapts a KnowledgeMap.
 
@@ -97,7 +97,8 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
                                  y + kGridDirections[k].dy >= 0 && y + kGridDirections[k].dy < h);
         trav[k] =
             inside[k] &&
-            view.traversable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offset[k]));
+            view.traversable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offset[k]),
+                             x + kGridDirections[k].dx, y + kGridDirections[k].dy);
       }
       // Goal test first, so a goal cell's neighbours are not queued after it. Goal cells are
       // never traversable, so an all-traversable neighbourhood needs no test.
@@ -158,7 +159,7 @@ std::vector<Cell> extractGridPath(const View& view, const DijkstraWorkspace& ws,
       const int ny = cc.y + kGridDirections[k].dy;
       ok[k] = nx >= 0 && ny >= 0 && nx < w && ny < h;
       nb[k] = ok[k] ? static_cast<std::uint32_t>(ny * w + nx) : 0;
-      ok[k] = ok[k] && view.traversable(nb[k]);
+      ok[k] = ok[k] && view.traversable(nb[k], nx, ny);
     }
     int best = -1;
     std::uint64_t best_total = 0;

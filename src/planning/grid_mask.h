@@ -35,6 +35,7 @@ struct GridMask {
   bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < w && c.y < h; }
   /// Search view: may the robot centre be in cell 'i'?
   bool traversable(std::size_t i) const { return traversable_cells[i] != 0; }
+  bool traversable(std::size_t i, int /*x*/, int /*y*/) const { return traversable_cells[i] != 0; }
   /// Search view: is cell 'i' a valid frontier?
   bool goal(std::size_t i) const { return goal_cells[i] != 0; }
   /// Sets a cell traversable or not.

@@ -129,6 +129,17 @@ std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeom
     out.push_back(pts[lo]);
     a = lo;
   }
+  // The probing can stop short of the farthest visible point near clutter; drop every kept
+  // point whose neighbours see each other, until none can go.
+  for (bool changed = true; changed && out.size() > 2;) {
+    changed = false;
+    for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+      if (segmentInCSpace(out[i - 1], out[i + 1], g, traversable)) {
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
   return out;
 }
 

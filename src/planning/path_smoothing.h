@@ -53,7 +53,8 @@ bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
 
 /// Greedy line-of-sight shortening: from each kept point, jumps to a farthest grid-path cell
 /// whose centre is visible in C-space (exponential then binary search over the path index),
-/// so every kept segment passes segmentInCSpace. Returns cell centres, start and goal included.
+/// then drops every kept point whose neighbours see each other; every kept segment passes
+/// segmentInCSpace. Returns cell centres, start and goal included.
 std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeometry& geometry,
                               const CellPredicate& traversable);
 
