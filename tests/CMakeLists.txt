@@ -31,3 +31,24 @@ exsim_test_module(cli exsim::core nlohmann_json::nlohmann_json)
 if(TARGET exsim_cli_tests)
   add_dependencies(exsim_cli_tests exsim)
 endif()
+
+# The viewer (only when it is built): unit tests of its window-free parts and its command
+# line errors; then, if xvfb-run exists, whole runs in a virtual X server.
+if(TARGET exsim_viewer)
+  exsim_test_module(viewer exsim_viewer)
+  add_dependencies(exsim_viewer_tests exsim)
+  find_program(EXSIM_XVFB_RUN xvfb-run)
+  if(EXSIM_XVFB_RUN)
+    add_executable(exsim_viewer_xvfb_tests viewer/view_window_xvfb.cpp)
+    target_link_libraries(exsim_viewer_xvfb_tests PRIVATE exsim::core nlohmann_json::nlohmann_json
+                                                          GTest::gtest GTest::gtest_main exsim_warnings)
+    target_compile_definitions(exsim_viewer_xvfb_tests PRIVATE EXSIM_BIN="$<TARGET_FILE:exsim>"
+                                                               EXSIM_XVFB_RUN="${EXSIM_XVFB_RUN}")
+    add_dependencies(exsim_viewer_xvfb_tests exsim)
+    # One virtual X server at a time: parallel 'xvfb-run -a' can race for a display number.
+    gtest_discover_tests(exsim_viewer_xvfb_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS viewer RESOURCE_LOCK xvfb TIMEOUT 120)
+  else()
+    message(STATUS "exsim: xvfb-run not found, the viewer's window tests are skipped")
+  endif()
+endif()

@@ -40,7 +40,11 @@ void addRunCommands(CLI::App& app) {
                   "Write a PNG of the final knowledge map, path and trajectory");
   run->callback([args, start] {
     SimConfig config = loadSimConfig(args->config, args->sets);
-    defaultStrategyRegistry().create(args->strategy);  // fail on a bad id before loading the map
+    // Fail on a bad id before loading the map; a manual strategy needs someone to drive.
+    if (defaultStrategyRegistry().create(args->strategy)->manual())
+      throw InputError("strategy '" + args->strategy +
+                       "' is driven by hand: use exsim view --operator (with --input-script to "
+                       "replay timed keys)");
     auto world = loadWorld(args->map, config.map);
     Pose2 pose;
     const bool explicit_start = start->count() > 0;

@@ -2,6 +2,7 @@
 // two switches serves all four; each keeps its own registry entry and id.
 #include <memory>
 
+#include "strategy/operator_strategy.h"
 #include "strategy/strategy.h"
 
 namespace exsim {
@@ -49,6 +50,7 @@ void registerBuiltinStrategies(StrategyRegistry& registry) {
   add("crs", "Continuously-replanning-with-stopping: stop and scan at each goal, replan when the goal is explored",
       {true, true});
   add("cr", "Continuously-replanning: never stop, replan at each goal and when the goal is explored", {false, true});
+  registerOperatorStrategy(registry);
 }
 
 }  // namespace exsim

@@ -13,8 +13,9 @@ StrategyAction decide(Strategy& s, StrategyEvents e) {
 }
 
 TEST(StrategyRegistry, BuiltinsAreThePapersFourInOrder) {
+  // The paper's four, then the manual "operator" (driven in exsim view).
   EXPECT_EQ(defaultStrategyRegistry().ids(),
-            (std::vector<std::string>{"ssrg", "srg", "crs", "cr"}));
+            (std::vector<std::string>{"ssrg", "srg", "crs", "cr", "operator"}));
   for (const auto& id : defaultStrategyRegistry().ids())
     EXPECT_EQ(defaultStrategyRegistry().create(id)->id(), id);
 }
