@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mapping/knowledge_map.h"
+#include "planning/frontier_planner.h"
 #include "sensor/scanner.h"
 
 namespace exsim {
@@ -107,6 +108,24 @@ TEST(ClosestFrontier, ClosedCorridorHasNoFrontierAndIsSearchedWhole) {
   EXPECT_EQ(r.cells_settled, 8u * 29u);
   EXPECT_EQ(r.cells_queued, 0u);
   EXPECT_TRUE(r.path.empty());
+}
+
+TEST(PlanClosestFrontier, StraightCorridorGivesOneStraightLine) {
+  const KnowledgeMap m = corridorMap();
+  DijkstraWorkspace ws;
+  const FrontierPlan p = planClosestFrontier(m, {5, 10}, ws);
+  ASSERT_TRUE(p.search.found);
+  ASSERT_EQ(p.smoothed.path.segments().size(), 1u);
+  EXPECT_EQ(p.smoothed.arcs, 0);
+  EXPECT_NEAR(p.smoothed.path.length(), 24 * 0.05, 1e-9);
+  EXPECT_NEAR(p.smoothed.path.front().x, m.geometry().cellCenter({5, 10}).x, 1e-12);
+  EXPECT_NEAR(p.smoothed.path.back().x, m.geometry().cellCenter({29, 10}).x, 1e-12);
+  // The predicate is the search's C-space: walls and wall-adjacent rows are out.
+  const CellPredicate t = plannerPredicate(m, true);
+  EXPECT_TRUE(t({10, 10}));
+  EXPECT_FALSE(t({10, 5}));
+  EXPECT_FALSE(t({10, 4}));
+  EXPECT_FALSE(t({-1, 10}));
 }
 
 TEST(ClosestFrontier, CrossesAThinUnknownSliverOnlyIfAllowed) {
