@@ -11,8 +11,9 @@ namespace exsim {
 struct FrontierRegion {
   /// Flat indices, ascending.
   std::vector<std::uint32_t> cells;
-  /// Mean of the cell centres. [Units: m]
+  /// Mean of the cell centres' x. [Units: m]
   double centroid_x = 0.0;
+  /// Mean of the cell centres' y. [Units: m]
   double centroid_y = 0.0;
 };
 

@@ -53,11 +53,17 @@ struct BeamResult {
 /// Cells only ever go Unknown -> Free or Unknown -> Occupied (the truth is static).
 class KnowledgeMap {
  public:
+  /// An all-unknown map over 'geometry'; throws InputError for an empty or too large grid
+  /// (more than 2^32 - 2 cells) or a robot radius <= 0.
   KnowledgeMap(const GridGeometry& geometry, const MappingConfig& config);
 
+  /// The grid geometry (the truth's).
   const GridGeometry& geometry() const { return geometry_; }
+  /// The config it was made with.
   const MappingConfig& config() const { return config_; }
+  /// Unknown / Free / Occupied per cell.
   const Grid<CellState>& states() const { return states_; }
+  /// State of the cell at flat index 'index'.
   CellState state(std::size_t index) const { return states_[index]; }
 
   /// Applies a traced beam; returns the number of cells that changed.
@@ -67,8 +73,9 @@ class KnowledgeMap {
   /// the truth, so 'truth' must be the map every earlier beam saw.
   BeamResult scanBeam(const TruthMap& truth, Vec2 origin, double angle,
                       const ScannerConfig& config);
-  /// Marks one cell; returns true if it changed (a known cell never changes).
+  /// Marks one unknown cell free; returns true if it changed (a known cell never changes).
   bool markFree(std::size_t index);
+  /// Marks one unknown cell occupied; returns true if it changed.
   bool markOccupied(std::size_t index);
 
   /// Unknown cell with a 4-neighbour known free cell.
@@ -93,11 +100,14 @@ class KnowledgeMap {
   int blockSideCells() const { return block_; }
   /// Unknown cells in block (bx, by) (cells outside the grid count as known).
   int unknownInBlock(int bx, int by) const;
-  /// Number of blocks along x and y.
+  /// Number of blocks along x.
   int blocksX() const { return blocks_x_; }
+  /// Number of blocks along y.
   int blocksY() const { return blocks_y_; }
 
+  /// Known free cells.
   std::size_t freeCount() const { return free_count_; }
+  /// Known occupied cells.
   std::size_t occupiedCount() const { return occupied_count_; }
   /// Incremented whenever a traversable cell stops being traversable (paths must be rechecked).
   std::uint64_t blockedVersion() const { return blocked_version_; }
@@ -106,8 +116,9 @@ class KnowledgeMap {
   /// 'max_radius_cells', or {-1,-1}.
   Cell nearestTraversable(Cell from, int max_radius_cells) const;
 
-  /// From-scratch recomputations, for tests and validation builds.
+  /// The frontier cells computed from scratch, ascending (for tests and validation builds).
   std::vector<std::uint32_t> recomputeFrontiers() const;
+  /// isTraversable computed from scratch over the robot disc.
   bool recomputeTraversable(std::size_t index) const;
   /// Unknown cells of block (bx, by), counted from scratch.
   int recountUnknownInBlock(int bx, int by) const;

@@ -63,6 +63,7 @@ struct BeamTrace {
   Vec2 end;
   /// True if the beam hit an obstacle before max range.
   bool hit = false;
+  /// Empties the cell lists and clears 'hit'.
   void clear() {
     free_cells.clear();
     occupied_cells.clear();
@@ -92,6 +93,7 @@ class RotatingScanner {
  public:
   /// Throws InputError (via validateScannerConfig) for a config outside its limits.
   explicit RotatingScanner(const ScannerConfig& config);
+  /// The config it fires with.
   const ScannerConfig& config() const { return config_; }
   /// Time between beams. [Units: s]
   double beamPeriod() const { return 1.0 / config_.beamRate(); }
