@@ -54,6 +54,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   states_ = Grid<CellState>(geometry, CellState::Unknown);
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign(n, 0);
+  rule_failed_.assign((n + 63) / 64, 0);
 
   const double rc = config.robot_radius_m / geometry.resolution;
   radius2_cells_ = static_cast<int>(std::floor(rc * rc + 1e-9));
@@ -324,9 +325,17 @@ bool KnowledgeMap::blockTest(int x, int y) const {
 }
 
 bool KnowledgeMap::anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const {
-  // Blocks lying wholly inside [x_lo, x_hi] x [y_lo, y_hi].
-  const int bx0 = (x_lo + block_ - 1) / block_, bx1 = (x_hi + 1) / block_ - 1;
-  const int by0 = (y_lo + block_ - 1) / block_, by1 = (y_hi + 1) / block_ - 1;
+  // Blocks lying wholly inside [x_lo, x_hi] x [y_lo, y_hi], from the lookup tables (no
+  // division); a partial block at the far border can be included: it is never full.
+  auto first = [&](const std::vector<std::uint32_t>& of, int lo) {
+    const int b = static_cast<int>(of[lo]);
+    return b * block_ == lo ? b : b + 1;
+  };
+  auto last = [&](const std::vector<std::uint32_t>& of, int hi, int count) {
+    return hi + 1 < static_cast<int>(of.size()) ? static_cast<int>(of[hi + 1]) - 1 : count - 1;
+  };
+  const int bx0 = first(block_of_x_, x_lo), bx1 = last(block_of_x_, x_hi, blocks_x_);
+  const int by0 = first(block_row_of_y_, y_lo), by1 = last(block_row_of_y_, y_hi, blocks_y_);
   const std::uint32_t full =
       static_cast<std::uint32_t>(block_) * static_cast<std::uint32_t>(block_);
   for (int by = by0; by <= by1; ++by) {
@@ -368,14 +377,17 @@ bool KnowledgeMap::squareTest(int x, int y) const {
 
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   if (frontier_pos_[index] == kNoPos) return false;
-  if (config_.frontier.require_passable && near_obstacles_[index] != 0) return false;
-  if (block_ > 0) {
+  std::uint64_t& word = rule_failed_[index >> 6];
+  const std::uint64_t bit = std::uint64_t{1} << (index & 63);
+  if (word & bit) return false;
+  // Both parts only turn false as cells become known, so a failure is final and cached.
+  bool ok = !(config_.frontier.require_passable && near_obstacles_[index] != 0);
+  if (ok && block_ > 0) {
     const Cell c = geometry_.cellAt(index);
-    if (!(config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y))) {
-      return false;
-    }
+    ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
-  return true;
+  if (!ok) word |= bit;
+  return ok;
 }
 
 int KnowledgeMap::unknownInBlock(int bx, int by) const {
