@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "experiment/experiment.h"
@@ -24,6 +25,33 @@ std::string clock(double s) {
   const int t = static_cast<int>(s + 0.5);
   std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", t / 3600, (t / 60) % 60, t % 60);
   return buf;
+}
+
+// A bench killed mid-write leaves temporary files ("run.json.tmp.<pid>.<thread>",
+// "coverage.png.tmp") behind; --resume removes them from the places a bench writes (DIR,
+// DIR/figures, DIR/runs/*), so that nothing half-written lies among the results.
+void removeStaleTemporaries(const std::string& out) {
+  namespace fs = std::filesystem;
+  auto is_temporary = [](const fs::path& p) {
+    const std::string name = p.filename().string();
+    return name.find(".tmp.") != std::string::npos ||
+           (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0);
+  };
+  std::error_code ec;
+  std::vector<fs::path> dirs = {out, fs::path(out) / "figures"};
+  for (auto it = fs::directory_iterator(fs::path(out) / "runs", ec);
+       !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    if (it->is_directory(ec)) dirs.push_back(it->path());
+  }
+  std::vector<fs::path> stale;
+  for (const auto& d : dirs) {
+    for (auto it = fs::directory_iterator(d, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec)) {
+      if (it->is_regular_file(ec) && is_temporary(it->path())) stale.push_back(it->path());
+    }
+    ec.clear();
+  }
+  for (const auto& p : stale) fs::remove(p, ec);
 }
 
 }  // namespace
@@ -58,6 +86,7 @@ void addBenchCommands(CLI::App& app) {
       writeFileAtomically((std::filesystem::path(out) / "experiment.yaml").string(),
                           experimentFileCopy(spec, text.str()));
     }
+    if (a->resume) removeStaleTemporaries(out);
     BenchOptions options;
     options.jobs = a->jobs;
     options.resume = a->resume;

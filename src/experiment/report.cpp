@@ -266,31 +266,23 @@ PairedTest testGreater(const std::vector<double>& a, const std::vector<double>& 
 PairedTest testSimilar(const std::vector<double>& a, const std::vector<double>& b,
                        const VerdictRule& rule) {
   PairedTest t = describePairs(a, b);
-  int above = 0, below = 0;
   for (std::size_t i = 0; i < t.pairs; ++i) {
     const double tol = rule.similar_tolerance * 0.5 * (std::abs(a[i]) + std::abs(b[i]));
-    if (std::abs(a[i] - b[i]) <= tol) {
+    if (tied(a[i], b[i])) ++t.ties;
+    if (tied(a[i], b[i]) || std::abs(a[i] - b[i]) <= tol) {
       ++t.holds;
     } else {
       ++t.fails;
     }
-    if (tied(a[i], b[i])) {
-      ++t.ties;
-    } else if (a[i] > b[i]) {
-      ++above;
-    } else {
-      ++below;
-    }
   }
-  t.p_value = signTestPValue(above, below, true);
+  // The same rule as testGreater, on "within tolerance" instead of "greater".
+  t.p_value = signTestPValue(static_cast<int>(t.holds), static_cast<int>(t.fails), false);
   if (t.pairs == 0) {
     t.verdict = Verdict::NotTestable;
-  } else if (2 * t.holds > t.pairs && t.p_value > rule.alpha) {
-    t.verdict = Verdict::Supported;
-  } else if (2 * t.holds <= t.pairs && t.p_value <= rule.alpha) {
+  } else if (t.holds <= t.fails) {
     t.verdict = Verdict::NotSupported;
   } else {
-    t.verdict = Verdict::Mixed;
+    t.verdict = t.p_value <= rule.alpha ? Verdict::Supported : Verdict::Mixed;
   }
   return t;
 }
@@ -605,9 +597,9 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
   c1.id = "c1";
   c1.claim = "ssrg and crs drive similar path lengths.";
   c1.measure =
-      fmt("Per start: path length of ssrg against crs; a pair holds when they differ by "
-          "at most %.0f%% of their mean; the two-sided sign test checks for a "
-          "consistent direction.",
+      fmt("Per start: path length of ssrg against crs; a pair holds when they differ by at most "
+          "%.0f%% of their mean (the sign test asks whether pairs within the tolerance are "
+          "significantly more common than pairs outside it).",
           100 * rule.similar_tolerance);
   c1.a_label = "ssrg";
   c1.b_label = "crs";

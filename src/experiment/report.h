@@ -89,7 +89,7 @@ struct PairedTest {
   std::size_t pairs = 0, holds = 0, fails = 0, ties = 0;
   /// Means of a and b, mean and median of a - b, mean of (a - b) / b.
   double mean_a = 0, mean_b = 0, mean_diff = 0, median_diff = 0, mean_rel_diff = 0;
-  /// Exact sign-test p-value (one-sided for "greater", two-sided for "similar").
+  /// Exact one-sided sign-test p-value of holds against fails.
   double p_value = 1.0;
   Verdict verdict = Verdict::NotTestable;
 };
@@ -99,10 +99,10 @@ struct PairedTest {
 /// many pairs as the opposite; mixed otherwise. Pairs equal within 1e-9 (relative) are ties.
 PairedTest testGreater(const std::vector<double>& a, const std::vector<double>& b,
                        const VerdictRule& rule = {});
-/// Tests "a is similar to b": a pair holds when |a - b| <= tolerance * (|a| + |b|) / 2
-/// (fails are the others). Supported when more than half the pairs hold and the two-sided
-/// sign test on the direction of a - b finds none (p > alpha); not supported when at most
-/// half hold and the direction is significant (p <= alpha); mixed otherwise.
+/// Tests "a is similar to b": a pair holds when |a - b| <= tolerance * (|a| + |b|) / 2, and
+/// fails otherwise. Supported when more pairs hold than fail and the one-sided exact sign test
+/// gives p <= alpha; not supported when at most half the pairs hold; mixed otherwise. Ties
+/// count the pairs equal within 1e-9 (relative); they also hold.
 PairedTest testSimilar(const std::vector<double>& a, const std::vector<double>& b,
                        const VerdictRule& rule = {});
 /// Kendall's tau-a of (x, y): (concordant - discordant) pairs over all pairs; pairs tied in x

@@ -44,7 +44,7 @@ std::vector<DebugColor> shrinkRaster(const std::vector<DebugColor>& px, int w, i
       sum_b[o] += c.b;
       ++count[o];
       if (rank[o] < 2) {
-        const std::uint8_t r = isDark(c) ? 2 : isSaturated(c) ? 1 : 0;
+        const std::uint8_t r = isDark(c) ? 2 : 0;
         if (r > rank[o]) {
           rank[o] = r;
           kept[o] = c;
@@ -111,8 +111,9 @@ void CairoDraw::raster(const GridGeometry& g, const std::vector<DebugColor>& pix
   if (g.width <= 0 || g.height <= 0 || pixels.size() < g.size()) return;
   cairo_t* cr = impl_->cr;
   const double cell_px = g.resolution * scale_;
-  // Shrink by whole blocks until one raster pixel is about one frame pixel or more.
-  const int block = cell_px < 1.0 ? static_cast<int>(std::floor(1.0 / cell_px)) : 1;
+  // Shrink by whole blocks until one raster pixel covers at least one frame pixel, so that
+  // the dark-wins rule (not a filter) decides what a frame pixel shows.
+  const int block = cell_px < 1.0 ? static_cast<int>(std::ceil(1.0 / cell_px - 1e-9)) : 1;
   const bool same = impl_->has_raster && impl_->raster_version == version &&
                     impl_->raster_block == block && impl_->raster_geometry.width == g.width &&
                     impl_->raster_geometry.height == g.height;
