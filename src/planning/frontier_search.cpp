@@ -27,19 +27,21 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
                                                              : 2.0 * map.config().robot_radius_m;
   const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
-  return closestGoal(KnowledgeMapView{&map, config.cross_thin_unknown}, robot_cell, radius_cells,
-                     res, ws);
+  ThinUnknownMemo memo(map);
+  return closestGoal(KnowledgeMapView{&map, config.cross_thin_unknown, &memo}, robot_cell,
+                     radius_cells, res, ws);
 }
 
 namespace {
 
-bool blockNeighbourhoodHasNoFullBlock(const KnowledgeMap& map, int bx, int by) {
+// A block holding at least one known cell has been swept by some beam: its unknown cells are
+// slivers between beams (narrower than the block side, up to ~10 m at 1 degree) or the first
+// few centimetres of a shadow beside a beam. Looking only at the cell's own block (not its
+// neighbours) lets the planner follow a fan of beams through a doorway seen at an angle; the
+// wider 3 x 3 test closed such fans, ending exploration early.
+bool ownBlockNotFullyUnknown(const KnowledgeMap& map, int bx, int by) {
   const int b = map.blockSideCells();
-  const int full = b * b;
-  for (int y = std::max(0, by - 1); y <= std::min(map.blocksY() - 1, by + 1); ++y)
-    for (int x = std::max(0, bx - 1); x <= std::min(map.blocksX() - 1, bx + 1); ++x)
-      if (map.unknownInBlock(x, y) == full) return false;
-  return true;
+  return map.unknownInBlock(bx, by) < b * b;
 }
 
 }  // namespace
@@ -49,7 +51,8 @@ bool isThinUnknown(const KnowledgeMap& map, std::size_t index) {
   if (b <= 0 || map.unknownSquareSideCells() <= 0 || map.state(index) != CellState::Unknown)
     return false;
   const Cell c = map.geometry().cellAt(index);
-  return blockNeighbourhoodHasNoFullBlock(map, c.x / b, c.y / b);
+  // A valid frontier is a goal, never a cell to walk through.
+  return ownBlockNotFullyUnknown(map, c.x / b, c.y / b) && !map.isValidFrontier(index);
 }
 
 ThinUnknownMemo::ThinUnknownMemo(const KnowledgeMap& map) {
@@ -72,8 +75,7 @@ bool ThinUnknownMemo::thin(const KnowledgeMap& map, int x, int y) {
                       by = block_of_y_[static_cast<std::size_t>(y)];
   // The map does not change during a search, so a block's answer is computed once.
   std::uint8_t& s = state_[by * blocks_x_ + bx];
-  if (s == 0)
-    s = blockNeighbourhoodHasNoFullBlock(map, static_cast<int>(bx), static_cast<int>(by)) ? 1 : 2;
+  if (s == 0) s = ownBlockNotFullyUnknown(map, static_cast<int>(bx), static_cast<int>(by)) ? 1 : 2;
   return s == 1;
 }
 

@@ -26,8 +26,9 @@ namespace exsim {
 // literally) is then cut into radial strips that an 8-connected search without corner cutting
 // cannot leave, so frontiers a few metres away are unreachable after a stationary scan. By
 // default the planner also crosses *thin* unknown cells: unknown, no known occupied cell
-// within the robot radius, and no fully unknown block of the valid-frontier rule among the
-// 3 x 3 blocks around it (so it is in no all-unknown square and never a valid frontier).
+// within the robot radius, not a valid frontier, and in a block of the valid-frontier rule
+// that some beam has swept (not fully unknown). So the planner may step up to one block
+// (about half the unknown-square side) into a partly seen unknown area, never further.
 
 /// Options of the closest-frontier search.
 struct FrontierSearchConfig {
@@ -126,10 +127,10 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
   return r;
 }
 
-/// True if 'index' is an unknown cell with no fully unknown block (KnowledgeMap::blockSideCells)
-/// among the 3 x 3 blocks around its own. Every all-unknown square of the valid-frontier rule
-/// that holds the cell holds such a block, so a thin cell is never a valid frontier. Always
-/// false when the unknown-square rule is off.
+/// True if 'index' is an unknown cell that is not a valid frontier and whose own block
+/// (KnowledgeMap::blockSideCells) is not fully unknown, i.e. was swept by some beam: a sliver
+/// between beams or the first few centimetres of a shadow. Always false when the
+/// unknown-square rule is off.
 bool isThinUnknown(const KnowledgeMap& map, std::size_t index);
 
 /// The planner's C-space: KnowledgeMap::isTraversable, or, if cross_thin_unknown, a thin
@@ -145,7 +146,8 @@ inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
 /// search loop). Valid while the map does not change.
 struct ThinUnknownMemo {
   explicit ThinUnknownMemo(const KnowledgeMap& map);
-  /// isThinUnknown for an unknown cell (x, y).
+  /// The per-block part of isThinUnknown for an unknown cell (x, y): its block is not fully
+  /// unknown (the caller still excludes valid frontiers).
   bool thin(const KnowledgeMap& map, int x, int y);
 
  private:
@@ -168,7 +170,7 @@ struct KnowledgeMapView {
     if (!cross_thin_unknown || map->state(i) != CellState::Unknown ||
         map->obstaclesWithinRadius(i) != 0)
       return false;
-    return memo ? memo->thin(*map, x, y) : isThinUnknown(*map, i);
+    return memo ? memo->thin(*map, x, y) && !map->isValidFrontier(i) : isThinUnknown(*map, i);
   }
   bool goal(std::size_t i) const { return map->isValidFrontier(i); }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {

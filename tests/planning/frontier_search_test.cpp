@@ -137,6 +137,11 @@ TEST(ClosestFrontier, CrossesAThinUnknownSliverOnlyIfAllowed) {
   EXPECT_FALSE(m.isValidFrontier(sliver));
   EXPECT_TRUE(isThinUnknown(m, sliver));
   EXPECT_FALSE(isThinUnknown(m, m.geometry().index({35, 10})));
+  // A valid frontier is a goal, never a cell to cross, even where its block was swept.
+  const std::size_t end = m.geometry().index({30, 10});
+  ASSERT_TRUE(m.isValidFrontier(end));
+  EXPECT_FALSE(isThinUnknown(m, end));
+  EXPECT_FALSE(plannerTraversable(m, end, true));
   EXPECT_FALSE(isThinUnknown(m, m.geometry().index({10, 10})));  // known free
   DijkstraWorkspace ws;
   const FrontierSearchResult r = closestFrontier(m, {5, 10}, ws);
@@ -192,6 +197,10 @@ TEST(ClosestFrontier, RoomWithDoorwayLeadsOutThroughIt) {
   const RoomScan s = scanRoom(true);
   DijkstraWorkspace ws;
   const FrontierSearchResult r = closestFrontier(s.map, s.map.geometry().toCell(3.0, 3.0), ws);
+  for (std::size_t i = 0; i < s.map.states().size(); ++i)
+    if (s.map.isValidFrontier(i)) {
+      ASSERT_FALSE(plannerTraversable(s.map, i, true)) << i;
+    }
   ASSERT_TRUE(r.found);
   // The frontier lies outside the room (beyond the right wall), reached through the doorway.
   EXPECT_GT(r.frontier.x, 226);
