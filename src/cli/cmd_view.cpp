@@ -21,7 +21,7 @@ namespace exsim::cli {
 namespace {
 
 struct ViewArgs {
-  std::string map, strategy, start, config, out, screenshot, input_script, speed, layers;
+  std::string map, strategy, start, config, out, screenshot, input_script, speed, layers, focus;
   std::uint64_t seed = 0;
   std::vector<std::string> sets;
   bool operator_mode = false;
@@ -71,6 +71,15 @@ void view(const ViewArgs& a, bool explicit_start, bool explicit_speed) {
     o.layers = parseLayerList(a.layers);
     if (manual && o.layers->truth)
       throw InputError("--layers truth: the operator sees only the knowledge map");
+  }
+  if (!a.focus.empty()) {
+    const std::string expected = "--focus '" + a.focus + "': expected X,Y,SIZE in metres, SIZE > 0";
+    try {
+      o.focus = parsePose(a.focus, "--focus");
+    } catch (const InputError&) {
+      throw InputError(expected);
+    }
+    if (!(o.focus->theta > 0.0)) throw InputError(expected);
   }
   o.script = a.input_script.empty() ? std::vector<ScriptedKey>{} : loadInputScript(a.input_script);
   o.config = loadSimConfig(a.config, a.sets);
@@ -133,6 +142,9 @@ void addViewCommands(CLI::App& app) {
   v->add_option("--layers", args->layers,
                 "Layers shown at the start, comma separated: truth, knowledge, frontiers, valid, "
                 "wave, grid-path, path, beam, trail, robot (or none)");
+  v->add_option("--focus", args->focus,
+                "Start the view centred on X,Y showing SIZE metres across (m, m, m); default: "
+                "the whole map");
   auto* speed = v->add_option("--speed", args->speed,
                               "Simulation speed: a factor of real time in [1, 1000], or 'max'");
   v->add_option("--width", args->width, "Window width in pixels (default 1280)");

@@ -49,6 +49,7 @@ constexpr double kComposeMinIntervalBig_s = 1.0 / 15.0;
 constexpr std::size_t kSmallMapCells = std::size_t{1} << 20;
 // How often (simulated time) an operator run checks for a valid frontier left.
 constexpr double kFrontierCheckPeriod_s = 1.0;
+constexpr int kFrontierMissesToEnd = 5;
 // Trail points closer than this to the last one are not kept. [m]
 constexpr double kTrailStep_m = 0.01;
 // The valid-frontier colour of composeMapRaster, for the dots drawn when zoomed out.
@@ -83,6 +84,21 @@ std::optional<ViewerKey> keyFromSdl(SDL_Keycode k) {
       return std::nullopt;
   }
 }
+
+// Forwards everything but the raster, which the viewer draws (and times) itself.
+class VectorsOnly final : public DebugDraw {
+ public:
+  explicit VectorsOnly(DebugDraw& to) : to_(to) {}
+  void raster(const GridGeometry&, const std::vector<DebugColor>&, std::uint64_t) override {}
+  void polyline(const std::vector<Vec2>& p, DebugColor c, float w) override {
+    to_.polyline(p, c, w);
+  }
+  void circle(Vec2 c, double r, DebugColor k, bool filled) override { to_.circle(c, r, k, filled); }
+  void points(const std::vector<Vec2>& p, DebugColor c, float s) override { to_.points(p, c, s); }
+
+ private:
+  DebugDraw& to_;
+};
 
 // SDL, the window, the renderer and ImGui, torn down in reverse order whatever happens.
 class SdlSession {
@@ -175,6 +191,10 @@ class ViewerApp {
     const auto t_start = Clock::now();
     auto t_prev = t_start;
     while (!quit_) {
+      // Paused or ended, nothing moves: sleep until an event (or a quarter second), so an
+      // idle window costs no CPU on a shared machine.
+      if (!batch_ && step_ticks_ == 0 && (paused_ || sim_->status() != RunStatus::Running))
+        SDL_WaitEventTimeout(nullptr, 250);
       const auto t_frame = Clock::now();
       const double wall_dt = secondsBetween(t_prev, t_frame);
       t_prev = t_frame;
@@ -233,7 +253,8 @@ class ViewerApp {
           if (!io.WantCaptureKeyboard && e.key.repeat == 0) keyDown(e.key.keysym.sym);
           break;
         case SDL_KEYUP:
-          if (manual_ && !io.WantCaptureKeyboard) {
+          // A release is never swallowed by the panel: a lost one would leave the robot driving.
+          if (manual_) {
             if (const auto k = keyFromSdl(e.key.keysym.sym)) input_.release(*k);
           }
           break;
@@ -365,7 +386,11 @@ class ViewerApp {
   }
 
   // An operator run ends by itself once no valid frontier is reachable, as a strategy's does;
-  // not during the initial scan, when the map is still (nearly) empty.
+  // not during the initial scan, when the map is still (nearly) empty. A robot touching a wall
+  // stands on a cell outside the C-space and the search would start from a nearby cell that
+  // may lie in a pocket: only a search from the robot's own cell counts. And the C-space of a
+  // half-seen doorway can be closed where the operator sees a way through: only
+  // kFrontierMissesToEnd failures in a row (seconds of simulated time) end the run.
   void checkFrontiersLeft() {
     if (sim_->scanning() || sim_->time() + 1e-9 < next_frontier_check_s_) return;
     next_frontier_check_s_ = sim_->time() + kFrontierCheckPeriod_s;
@@ -373,10 +398,17 @@ class ViewerApp {
     const Pose2 p = sim_->pose();
     const FrontierSearchResult r =
         closestFrontier(sim_->knowledge(), g.toCell(p.x, p.y), frontier_ws_, o_.config.search);
-    if (r.status == FrontierSearchStatus::NoReachableFrontier) {
-      no_frontier_left_ = true;
-      sim_->finishManual();
+    if (r.status != FrontierSearchStatus::NoReachableFrontier || r.start_relocated) {
+      frontier_misses_ = 0;
+      return;
     }
+    if (++frontier_misses_ < kFrontierMissesToEnd) return;
+    no_frontier_left_ = true;
+    std::fprintf(stderr,
+                 "exsim view: no valid frontier is reachable from (%.3f, %.3f) at t = %.1f s "
+                 "(%zu cells searched): the run ends\n",
+                 p.x, p.y, sim_->time(), r.cells_settled);
+    sim_->finishManual();
   }
 
   bool pastExitTime() const { return batch_ && sim_->time() + 1e-9 >= o_.exit_after_s; }
@@ -391,12 +423,17 @@ class ViewerApp {
       }
       step_ticks_ = 0;
       pacer_.reset();
-    } else if (!paused_) {
+    } else if (paused_) {
+      was_paused_ = true;
+    } else {
+      // The first frame after a pause owes nothing for the time spent paused.
+      const bool resumed = was_paused_;
+      was_paused_ = false;
       if (max_speed_) {
         while (!pastExitTime() && stepOnce() && within()) {
         }
       } else {
-        const std::int64_t due = pacer_.ticksDue(wall_dt, speed_);
+        const std::int64_t due = pacer_.ticksDue(resumed ? 0.0 : wall_dt, speed_);
         std::int64_t ran = 0;
         while (ran < due && !pastExitTime() && within()) {
           ++ran;
@@ -442,6 +479,11 @@ class ViewerApp {
     max_ppm_ = 40.0 / g.resolution;  // 40 pixels per cell
     if (!view_initialised_) {
       view_ = fit;
+      if (o_.focus && !focus_used_) {
+        view_.center = {o_.focus->x, o_.focus->y};
+        view_.pixels_per_m = std::min(vp.w, vp.h) / o_.focus->theta;
+        focus_used_ = true;
+      }
       view_initialised_ = true;
     }
     view_.viewport = vp;
@@ -450,13 +492,14 @@ class ViewerApp {
 
   // Live coverage: known free cells of the start's component over its size (what the run
   // reports at its end), counted at most twice a second.
-  void updateCoverage(Clock::time_point now) {
+  void updateCoverage(Clock::time_point now, bool force) {
     if (sim_->status() != RunStatus::Running) {
       coverage_ = final_metrics_.coverage;
       return;
     }
     if (coverage_time_s_ == sim_->time()) return;
-    if (o_.world->truth.size() > kSmallMapCells && secondsBetween(last_coverage_, now) < 0.5)
+    if (!force && o_.world->truth.size() > kSmallMapCells &&
+        secondsBetween(last_coverage_, now) < 0.5)
       return;
     last_coverage_ = now;
     coverage_time_s_ = sim_->time();
@@ -472,7 +515,7 @@ class ViewerApp {
     const auto now = Clock::now();
     if (manual_) layers_.truth = false;
     updateView();
-    updateCoverage(now);
+    updateCoverage(now, screenshot);
     SDL_Renderer* r = sdl_.renderer();
     SDL_RenderSetViewport(r, nullptr);
     SDL_RenderSetClipRect(r, nullptr);
@@ -508,15 +551,16 @@ class ViewerApp {
                         static_cast<int>(vp.h)};
     SDL_RenderSetClipRect(r, &clip);
     draw_.setView(view_);
-    // drawSimulation's own raster call, then its vector layers, timed apart: the raster
-    // alone first (it is cached), then everything but the raster.
+    // The raster first, timed on its own, then the zoomed-out frontier dots over it, then
+    // drawSimulation's vector layers (its raster call already done).
     auto t_phase = Clock::now();
     draw_.raster(o_.world->truth.geometry(), raster_, raster_version_);
     SDL_RenderFlush(r);
     phase_s_[2] += secondsBetween(t_phase, Clock::now());
     t_phase = Clock::now();
     if (!dots_.empty()) draw_.points(dots_, kValidFrontierDot, 2.0f);
-    drawSimulation(*sim_, layers_, draw_, raster_, false, raster_version_, trail_);
+    VectorsOnly vectors(draw_);
+    drawSimulation(*sim_, layers_, vectors, raster_, false, raster_version_, trail_);
     SDL_RenderSetClipRect(r, nullptr);
     SDL_RenderFlush(r);
     phase_s_[3] += secondsBetween(t_phase, Clock::now());
@@ -669,6 +713,7 @@ class ViewerApp {
   DijkstraWorkspace frontier_ws_;
   double next_frontier_check_s_ = 0.0;
   bool no_frontier_left_ = false;
+  int frontier_misses_ = 0;
 
   DrawLayers layers_;
   std::vector<DebugColor> raster_;
@@ -684,11 +729,13 @@ class ViewerApp {
 
   ViewTransform view_;
   bool view_initialised_ = false;
+  bool focus_used_ = false;
   bool follow_ = false;
   bool dragging_ = false;
   double min_ppm_ = 1e-3, max_ppm_ = 1e6;
 
   bool paused_ = false;
+  bool was_paused_ = false;
   int step_ticks_ = 0;
   float speed_ = 1.0f;
   bool max_speed_ = false;

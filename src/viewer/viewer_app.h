@@ -46,6 +46,9 @@ struct ViewerOptions {
   /// The layers shown at the start; unset = the viewer's defaults for the mode. The operator
   /// never sees the ground truth.
   std::optional<DrawLayers> layers;
+  /// If set, the view starts centred on (x, y) showing 'theta' metres across the map's
+  /// shorter screen side (x, y, size packed as a pose; size > 0). [Units: m]
+  std::optional<Pose2> focus;
   /// Window size. [Limit: >= 320 x 240] [Units: px]
   int width = 1280;
   int height = 800;
