@@ -27,6 +27,7 @@ if(EXSIM_SANITIZE)
   target_compile_options(exsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
   target_link_options(exsim_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(exsim_warnings INTERFACE EXSIM_SANITIZED=1)
 endif()
 if(EXSIM_VALIDATE)
   target_compile_definitions(exsim_warnings INTERFACE EXSIM_VALIDATE=1)

@@ -43,7 +43,7 @@ struct SimConfig {
   SmoothingConfig smoothing;
   /// Extra clearance added to the robot radius for the C-space, so following errors of a
   /// few centimetres do not become contacts. [Limit: >= 0] [Units: m]
-  double clearance_margin_m = 0.05;
+  double clearance_margin_m = 0.08;
   RunLimits limits;
   MapOptions map;
 

@@ -229,7 +229,7 @@ bool Simulation::pathBlocked() {
   checked_blocked_version_ = knowledge_.blockedVersion();
   // Only the part still ahead matters; sampled at the grid resolution.
   const GridGeometry& g = knowledge_.geometry();
-  const double step = g.resolution * 0.5;
+  const double step = g.resolution;
   for (double s = follower_.abscissa(); s <= path_.length(); s += step) {
     const Vec2 p = path_.sample(s).position;
     const Cell c = g.toCell(p.x, p.y);
@@ -315,7 +315,10 @@ bool Simulation::step() {
     mode = cmd.mode == FollowMode::TurnOnSpot ? RobotMode::Turning
            : cmd.mode == FollowMode::Drive    ? RobotMode::Driving
                                               : RobotMode::Stopped;
-    if (cmd.finished) goal_reached_event_ = true;
+    if (cmd.finished && !goal_reached_event_) {
+      goal_reached_event_ = true;
+      events_.push_back({time_s_, "goal_reached", fmt("x=%.3f y=%.3f", pose_.x, pose_.y)});
+    }
     if (follower_.stats().fallbacks != last_fallbacks_) {
       last_fallbacks_ = follower_.stats().fallbacks;
       events_.push_back({time_s_, "fallback", toString(follower_.lastFallback())});

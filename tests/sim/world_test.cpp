@@ -56,7 +56,8 @@ TEST(World, ComponentsAreFourConnected) {
   t.at({5, 4}) = CellState::Occupied;
   auto w2 = World::prepare("t", "test", t);
   ASSERT_EQ(w2->component_size.size(), 2u);
-  EXPECT_EQ(w2->component_size[0] + w2->component_size[1], 2u * 4u * 8u);
+  // Inner columns 1..4 and 6..8 of rows 1..8.
+  EXPECT_EQ(w2->component_size[0] + w2->component_size[1], 8u * (4u + 3u));
 }
 
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {

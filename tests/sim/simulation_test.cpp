@@ -1,0 +1,182 @@
+// End-to-end runs of every registered strategy on small bundled maps (issue 5's contract).
+#include "sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "experiment/run_output.h"
+#include "experiment/single_run.h"
+#include "grid/error.h"
+#include "robot/contact.h"
+
+namespace exsim {
+namespace {
+
+// Sanitizer builds run ~10x slower: they explore the same maps at a coarser resolution.
+#ifdef EXSIM_SANITIZED
+constexpr double kTestResolution = 0.04;
+#else
+constexpr double kTestResolution = 0.0;  // the map's own (1 cm for generated indoor maps)
+#endif
+
+std::shared_ptr<const World> world(const std::string& name) {
+  static std::map<std::string, std::shared_ptr<const World>> cache;
+  auto& w = cache[name];
+  if (!w) {
+    MapOptions o;
+    o.resolution_m = kTestResolution;
+    w = loadWorld(name, o);
+  }
+  return w;
+}
+
+struct Case {
+  std::string map;
+  std::string strategy;
+  std::uint64_t seed;
+};
+
+std::string caseName(const testing::TestParamInfo<Case>& info) {
+  std::string n = info.param.map + "_" + info.param.strategy + "_" + std::to_string(info.param.seed);
+  for (char& c : n) {
+    if (c == '-') c = '_';
+  }
+  return n;
+}
+
+class StrategyRuns : public testing::TestWithParam<Case> {};
+
+TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
+  const Case& c = GetParam();
+  SimConfig config;
+  auto w = world(c.map);
+  const Pose2 start = startForSeed(*w, config, c.seed);
+  Simulation sim(w, config, defaultStrategyRegistry().create(c.strategy), start);
+  double max_wheel = 0;
+  while (sim.step()) {
+  }
+  const RunResult r = sim.result();
+  for (const auto& s : r.trajectory) max_wheel = std::max({max_wheel, std::abs(s.v_left), std::abs(s.v_right)});
+  EXPECT_EQ(r.status, RunStatus::Complete);
+  EXPECT_EQ(r.metrics.contacts, 0);
+  // Cell coverage stays below 1 by design (slivers between 1 degree beams stay unknown);
+  // swept coverage counts what the sensor swept at the valid-frontier rule's scale.
+  EXPECT_GE(r.metrics.swept_coverage, 0.95);
+  EXPECT_GT(r.metrics.coverage, 0.4);
+  EXPECT_LE(max_wheel, config.robot.max_wheel_speed_mps + 1e-12);
+  EXPECT_GT(r.metrics.path_length_m, 0.5);
+  // The time in the three modes adds up to the exploration time.
+  EXPECT_NEAR(r.metrics.time_stopped_s + r.metrics.time_driving_s + r.metrics.time_turning_s,
+              r.metrics.exploration_time_s, 1e-6);
+  // Stopping strategies stop at every goal they reach; the others never stop after the
+  // initial scan.
+  int stops = 0, scans = 0, reached = 0;
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    const RunEvent& e = r.events[i];
+    stops += e.kind == "stop";
+    scans += e.kind == "scan_start";
+    if (e.kind == "goal_reached") {
+      ++reached;
+      if (c.strategy == "ssrg" || c.strategy == "crs") {
+        ASSERT_LT(i + 1, r.events.size());
+        EXPECT_EQ(r.events[i + 1].kind, "stop") << "at t=" << e.t;
+        EXPECT_NEAR(r.events[i + 1].t, e.t, 2.0 / 72.0);
+      }
+    }
+  }
+  EXPECT_EQ(stops, r.metrics.stops);
+  if (c.strategy == "srg" || c.strategy == "cr") {
+    EXPECT_EQ(stops, 0);
+    EXPECT_EQ(scans, 1);
+  } else {
+    EXPECT_EQ(stops, reached);
+    EXPECT_EQ(scans, stops + 1);
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const char* map : {"simple", "office-cluttered"}) {
+    for (const char* s : {"ssrg", "srg", "crs", "cr"}) {
+      for (std::uint64_t seed : {1, 2, 3}) out.push_back({map, s, seed});
+    }
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(BundledMaps, StrategyRuns, testing::ValuesIn(cases()), caseName);
+
+TEST(Simulation, StopScanReplanningGoStopsAndScansAFullTurnAtGoals) {
+  SimConfig config;
+  auto w = world("simple");
+  const RunResult r = runExploration(w, config, "ssrg", startForSeed(*w, config, 5));
+  EXPECT_GT(r.metrics.stops, 0);
+  // Every stationary scan (the initial one and one per stop) lasts a full revolution.
+  const double revolution = 359.0 / 72.0;
+  EXPECT_GT(r.metrics.time_stopped_s, revolution * (r.metrics.stops + 1) - 1e-6);
+}
+
+TEST(Simulation, SameSeedSameResult) {
+  SimConfig config;
+  auto w = world("simple");
+  const Pose2 start = startForSeed(*w, config, 11);
+  RunResult a = runExploration(w, config, "cr", start);
+  RunResult b = runExploration(w, config, "cr", start);
+  a.metrics.wall_s = b.metrics.wall_s = 0;
+  a.metrics.planning_wall_s = b.metrics.planning_wall_s = 0;
+  EXPECT_EQ(runResultJson(a), runResultJson(b));
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) ASSERT_EQ(a.trajectory[i].pose, b.trajectory[i].pose);
+}
+
+TEST(Simulation, TickOrderScansBeforeMoving) {
+  SimConfig config;
+  auto w = world("simple");
+  const Pose2 start = startForSeed(*w, config, 3);
+  Simulation sim(w, config, defaultStrategyRegistry().create("ssrg"), start);
+  // The initial scan is stationary: one full revolution (360 beams) with the robot still.
+  for (int i = 0; i < 359; ++i) {
+    ASSERT_TRUE(sim.step());
+    EXPECT_TRUE(sim.scanning());
+    EXPECT_EQ(sim.pose(), start);
+  }
+  EXPECT_EQ(sim.metrics().beams, 359);
+  EXPECT_NEAR(sim.time(), 359.0 / 72.0, 1e-9);
+}
+
+TEST(Simulation, KnowledgeIsNeverWrongAndTheBodyNeverOverlapsTheTruth) {
+  SimConfig config;
+  auto w = world("simple");
+  Simulation sim(w, config, defaultStrategyRegistry().create("srg"), startForSeed(*w, config, 4));
+  int ticks = 0;
+  while (sim.step() && ticks < 4000) {
+    ++ticks;
+    if (ticks % 50) continue;
+    const Pose2 p = sim.pose();
+    ASSERT_FALSE(discOverlapsOccupied(w->truth, {p.x, p.y}, config.robot.radius_m));
+    for (std::size_t i = 0; i < w->truth.size(); ++i) {
+      const CellState k = sim.knowledge().state(i);
+      if (k != CellState::Unknown) ASSERT_EQ(k, w->truth[i]) << "cell " << i;
+    }
+  }
+}
+
+TEST(Simulation, TimeoutAndBadStartsAreReported) {
+  SimConfig config;
+  config.limits.time_limit_s = 7.0;
+  auto w = world("simple");
+  const RunResult r = runExploration(w, config, "ssrg", startForSeed(*w, config, 1));
+  EXPECT_EQ(r.status, RunStatus::Timeout);
+  EXPECT_NEAR(r.metrics.exploration_time_s, 7.0, 1.0 / 72.0 + 1e-9);
+  EXPECT_EQ(r.events.back().kind, "end");
+  EXPECT_EQ(r.events.back().detail, "timeout");
+  // In a wall, and outside the map.
+  EXPECT_THROW(Simulation(w, config, defaultStrategyRegistry().create("ssrg"), {0.001, 0.001, 0}), InputError);
+  EXPECT_THROW(Simulation(w, config, defaultStrategyRegistry().create("ssrg"), {-5, 3, 0}), InputError);
+}
+
+}  // namespace
+}  // namespace exsim
