@@ -27,8 +27,10 @@ namespace exsim {
 // cannot leave, so frontiers a few metres away are unreachable after a stationary scan. By
 // default the planner also crosses *thin* unknown cells: unknown, no known occupied cell
 // within the robot radius, not a valid frontier, and in a block of the valid-frontier rule
-// that some beam has swept (not fully unknown). So the planner may step up to one block
-// (about half the unknown-square side) into a partly seen unknown area, never further.
+// that some beam has swept (not fully unknown). The planner never enters a fully unknown
+// block; unknown cells of swept blocks (slivers, the edge of a shadow) it may cross. The path
+// of such a plan can contain unknown cells: check it with plannerTraversable, not with
+// KnowledgeMap::isTraversable.
 
 /// Options of the closest-frontier search.
 struct FrontierSearchConfig {
