@@ -39,6 +39,9 @@ PathFollower::PathFollower(const RobotConfig& robot, const ControllerConfig& con
 
 void PathFollower::setPath(ReferencePath path, const Pose2& pose) {
   path_ = std::move(path);
+  pieces_.clear();
+  offsets_.clear();
+  piece_ = 0;
   finished_ = false;
   last_reason_ = FallbackReason::None;
   law_ = {};
@@ -46,12 +49,29 @@ void PathFollower::setPath(ReferencePath path, const Pose2& pose) {
     mode_ = FollowMode::Stopped;
     return;
   }
+  // Cut at heading jumps: each piece is smooth (tangent continuous).
+  double at = 0.0;
+  for (const PathSegment& seg : path_.segments()) {
+    const bool sharp = !pieces_.empty() &&
+                       std::abs(wrapAngle(seg.start_heading -
+                                          segmentEnd(pieces_.back().segments().back()).heading)) >
+                           controller_.corner_stop_rad;
+    if (pieces_.empty() || sharp) {
+      pieces_.emplace_back();
+      offsets_.push_back(at);
+    }
+    pieces_.back().append(seg);
+    at += seg.length;
+  }
+  // Start on the first piece that has a path point near the robot (s along the whole path).
   const Vec2 p{pose.x, pose.y};
   const Vec2 closest = pathFrame(path_, projectNear(path_, p, 0.0, path_.length())).origin;
   const double dmin = std::hypot(p.x - closest.x, p.y - closest.y);
-  s_ = projectFirst(path_, p, controller_.goal_tolerance_m + 0.25 * dmin);
+  const double s_all = projectFirst(path_, p, controller_.goal_tolerance_m + 0.25 * dmin);
+  while (piece_ + 1 < pieces_.size() && offsets_[piece_ + 1] <= s_all) ++piece_;
+  s_ = s_all - offsets_[piece_];
   mode_ = FollowMode::Drive;
-  error_ = frenetError(path_, s_, pose);
+  error_ = frenetError(pieces_[piece_], s_, pose);
   min_abs_y1_ = std::abs(error_.y1);
   progress_s_ = s_;
   progress_t_ = time_s_;
@@ -59,14 +79,18 @@ void PathFollower::setPath(ReferencePath path, const Pose2& pose) {
 
 void PathFollower::clearPath() {
   path_ = {};
+  pieces_.clear();
+  offsets_.clear();
+  piece_ = 0;
   mode_ = FollowMode::Stopped;
   finished_ = false;
 }
 
 bool PathFollower::checkFinished(const Pose2& pose) {
-  const double len = path_.length();
+  const ReferencePath& piece = pieces_[piece_];
+  const double len = piece.length();
   if (s_ < len - controller_.goal_tolerance_m) return false;
-  const PathFrame end = pathFrame(path_, len);
+  const PathFrame end = pathFrame(piece, len);
   const double dx = pose.x - end.origin.x, dy = pose.y - end.origin.y;
   const double along = dx * std::cos(end.heading) + dy * std::sin(end.heading);
   return std::hypot(dx, dy) <= controller_.goal_tolerance_m || along >= 0.0;
@@ -83,14 +107,23 @@ void PathFollower::startFallback(FallbackReason reason, const Pose2& pose) {
   // the path from where the robot actually is. The window keeps a self-crossing path from
   // pulling s to another lap.
   const Vec2 p{pose.x, pose.y};
-  const PathFrame f = pathFrame(path_, s_);
+  const ReferencePath& piece = pieces_[piece_];
+  const PathFrame f = pathFrame(piece, s_);
   const double window = std::max(1.0, 2.0 * std::hypot(p.x - f.origin.x, p.y - f.origin.y));
-  s_ = projectNear(path_, p, s_ - window, s_ + window);
+  s_ = projectNear(piece, p, s_ - window, s_ + window);
+}
+
+void PathFollower::startPiece(std::size_t k) {
+  // The robot stands at the corner: turn to the next piece, then drive it from its start.
+  piece_ = k;
+  s_ = 0.0;
+  mode_ = FollowMode::TurnOnSpot;
+  ++stats_.corner_turns;
 }
 
 void PathFollower::resumeLaw(const Pose2& pose) {
   mode_ = FollowMode::Drive;
-  error_ = frenetError(path_, s_, pose);
+  error_ = frenetError(pieces_[piece_], s_, pose);
   min_abs_y1_ = std::abs(error_.y1);
   progress_s_ = s_;
   progress_t_ = time_s_;
@@ -104,12 +137,16 @@ FollowCommand PathFollower::stopped(double dt_s) {
 
 FollowCommand PathFollower::step(const Pose2& pose, double dt_s) {
   if (path_.empty() || finished_) return stopped(dt_s);
-  if (checkFinished(pose)) {
-    finished_ = true;
-    mode_ = FollowMode::Stopped;
-    return stopped(dt_s);
+  if (mode_ == FollowMode::Drive && checkFinished(pose)) {
+    if (piece_ + 1 >= pieces_.size()) {
+      finished_ = true;
+      mode_ = FollowMode::Stopped;
+      return stopped(dt_s);
+    }
+    startPiece(piece_ + 1);
   }
-  error_ = frenetError(path_, s_, pose);
+  const ReferencePath& piece = pieces_[piece_];
+  error_ = frenetError(piece, s_, pose);
   if (mode_ == FollowMode::Drive) {
     // Fallback rules (see the header). The lateral rule compares with the best |y1| since the
     // law took over, so an approach from far away is left alone but a drift away is caught.
@@ -129,11 +166,11 @@ FollowCommand PathFollower::step(const Pose2& pose, double dt_s) {
     }
     if (reason != FallbackReason::None) {
       startFallback(reason, pose);
-      error_ = frenetError(path_, s_, pose);
+      error_ = frenetError(piece, s_, pose);
     }
   }
   if (mode_ == FollowMode::TurnOnSpot) {
-    const double target = pathFrame(path_, s_).heading +
+    const double target = pathFrame(piece, s_).heading +
                           approachAngle(error_.y1, robot_.cruise_speed_mps, controller_);
     const double err = wrapAngle(target - pose.theta);
     if (std::abs(err) > controller_.align_tolerance_rad) {
@@ -148,9 +185,8 @@ FollowCommand PathFollower::step(const Pose2& pose, double dt_s) {
     resumeLaw(pose);
   }
   // Drive: the law at the current target, then advance the target.
-  const double len = path_.length();
-  const double u = endSpeed(robot_.cruise_speed_mps, len - s_ - error_.s1, controller_);
-  law_ = pathFollowingLaw(error_, pathFrame(path_, s_).curvature, u, controller_, robot_);
+  const double u = endSpeed(robot_.cruise_speed_mps, piece.length() - s_ - error_.s1, controller_);
+  law_ = pathFollowingLaw(error_, pathFrame(piece, s_).curvature, u, controller_, robot_);
   if (law_.lambda < 1.0) ++stats_.saturated_ticks;
   s_ += law_.s_dot * dt_s;
   stats_.drive_time_s += dt_s;

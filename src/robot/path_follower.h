@@ -11,7 +11,8 @@ namespace exsim {
 enum class FollowMode {
   /// The path-following law drives (eqs. 9-11).
   Drive,
-  /// Fallback: turning on the spot towards the path, to the heading the law asks for.
+  /// Turning on the spot: a fallback (towards the path, to the heading the law asks for) or
+  /// a sharp corner of the path (to the next segment's heading).
   TurnOnSpot,
   /// No path, or finished: wheels at rest.
   Stopped,
@@ -41,6 +42,8 @@ struct FollowStats {
   int heading_fallbacks = 0;
   int lateral_fallbacks = 0;
   int progress_fallbacks = 0;
+  /// Turns on the spot at sharp corners of the path (not fallbacks).
+  int corner_turns = 0;
   /// Ticks in which lambda < 1 scaled the law down.
   int saturated_ticks = 0;
   /// Time in each mode. [Units: s]
@@ -59,6 +62,10 @@ struct FollowStats {
 /// turns on the spot to psi(s) + delta(y1), the heading the law converges to, which points at
 /// the path ahead (|delta| < theta_a < pi/2); the law resumes once the heading is within
 /// align_tolerance_rad of it, so the heading rule cannot fire again at once.
+///
+/// Sharp corners: the path is cut into pieces where the heading jumps by more than
+/// corner_stop_rad. Each piece is driven to its end like a whole path, then the robot turns on
+/// the spot to the next piece's heading and goes on, so it does not cut the corner.
 ///
 /// Finish: the robot is within goal_tolerance_m of the end with s within goal_tolerance_m of
 /// the end, or has crossed the end's normal line with s there; the wheels are then stopped.
@@ -81,8 +88,10 @@ class PathFollower {
 
   bool hasPath() const { return !path_.empty(); }
   const ReferencePath& path() const { return path_; }
-  /// Abscissa of the virtual target. [Units: m]
-  double abscissa() const { return s_; }
+  /// Abscissa of the virtual target along the whole path. [Units: m]
+  double abscissa() const { return offsets_.empty() ? s_ : offsets_[piece_] + s_; }
+  /// Number of pieces the path was cut into at sharp corners (1 for a smooth path).
+  std::size_t pieces() const { return pieces_.size(); }
   FollowMode mode() const { return mode_; }
   bool finished() const { return finished_; }
   /// The reason of the last fallback.
@@ -96,6 +105,7 @@ class PathFollower {
   const ControllerConfig& controllerConfig() const { return controller_; }
 
  private:
+  void startPiece(std::size_t k);
   void startFallback(FallbackReason reason, const Pose2& pose);
   void resumeLaw(const Pose2& pose);
   bool checkFinished(const Pose2& pose);
@@ -105,7 +115,11 @@ class PathFollower {
   RobotConfig robot_;
   ControllerConfig controller_;
   ReferencePath path_;
-  double s_ = 0.0;
+  // The path cut at sharp corners, and where each piece starts along path_.
+  std::vector<ReferencePath> pieces_;
+  std::vector<double> offsets_;
+  std::size_t piece_ = 0;
+  double s_ = 0.0;  // along the current piece
   FollowMode mode_ = FollowMode::Stopped;
   bool finished_ = false;
   FallbackReason last_reason_ = FallbackReason::None;

@@ -67,6 +67,10 @@ void ControllerConfig::validate() const {
         "controller.align_tolerance_rad: " + num(align_tolerance_rad) +
         " must be below controller.fallback_heading_rad = " + num(fallback_heading_rad));
   }
+  if (!(corner_stop_rad > 0.0 && corner_stop_rad <= std::numbers::pi)) {
+    throw InputError("controller.corner_stop_rad: expected a value in (0, pi] rad, got " +
+                     num(corner_stop_rad));
+  }
   requireNonNegative(end_slowdown_m, "controller.end_slowdown_m");
   if (!(end_min_speed_ratio > 0.0 && end_min_speed_ratio <= 1.0)) {
     throw InputError("controller.end_min_speed_ratio: expected a value in (0, 1], got " +
@@ -123,6 +127,9 @@ void describeParameters(ControllerConfig& c, ParameterList& out) {
   out.push_back({"controller.align_tolerance_rad", &c.align_tolerance_rad,
                  "the law resumes when the heading is this close to psi(s) + delta(y1) [rad]", 0.0,
                  pi});
+  out.push_back({"controller.corner_stop_rad", &c.corner_stop_rad,
+                 "heading jumps above this are sharp corners: stop, turn on the spot, go on [rad]",
+                 0.0, pi});
   out.push_back({"controller.end_slowdown_m", &c.end_slowdown_m,
                  "slow down over this distance before the path's end, 0 = never [m]", 0.0, inf});
   out.push_back({"controller.end_min_speed_ratio", &c.end_min_speed_ratio,

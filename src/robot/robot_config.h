@@ -57,6 +57,11 @@ struct ControllerConfig {
   /// [Limit: > 0] [Units: rad]
   double align_tolerance_rad = 0.1;
 
+  /// A heading jump larger than this between two segments is a sharp corner (a polyline
+  /// fallback of the smoothing): the robot stops at the corner point, turns on the spot and
+  /// goes on, instead of letting the law cut the corner. [Limit: (0, pi]] [Units: rad]
+  double corner_stop_rad = 0.2;
+
   /// Start slowing down this far before the end of the path (speed ~ sqrt(remaining)). 0 = no
   /// slowdown. [Limit: >= 0] [Units: m]
   double end_slowdown_m = 0.5;
@@ -64,7 +69,7 @@ struct ControllerConfig {
   double end_min_speed_ratio = 0.1;
   /// Finished when the robot is this close to the path's end (with the target at the end). [Limit:
   /// > 0] [Units: m]
-  double goal_tolerance_m = 0.05;
+  double goal_tolerance_m = 0.02;
 
   /// Throws InputError naming the key for inconsistent values (theta_a not in (0, pi/2), ...).
   void validate() const;

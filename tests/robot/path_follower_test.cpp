@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "robot/corner_rounding.h"
 #include "robot/follow_simulation.h"
@@ -246,6 +248,48 @@ TEST(PathFollower, AccelerationBoundStillConverges) {
               1.0 * kDt + 1e-12);
   }
   EXPECT_LT(maxErrorAfter(run, 12.0), 0.01);
+}
+
+// Distance from p to the polyline through 'pts', segment by segment.
+double polylineDistance(const std::vector<Vec2>& pts, const Pose2& p) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double dx = pts[i + 1].x - pts[i].x, dy = pts[i + 1].y - pts[i].y;
+    const double t =
+        std::clamp(((p.x - pts[i].x) * dx + (p.y - pts[i].y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - pts[i].x - t * dx, p.y - pts[i].y - t * dy));
+  }
+  return best;
+}
+
+TEST(PathFollower, SharpCornersStopTurnAndGoOn) {
+  // Radius 0: a right angle and a full reversal, heading jumps of 90 and 180 degrees.
+  const std::vector<Vec2> pts{{0, 0}, {3, 0}, {3, 3}, {3, 0.5}};
+  const ReferencePath path = roundPolylineCorners(pts, 0.0);
+  const ControllerConfig c;
+  PathFollower probe({}, c);
+  probe.setPath(path, {0, 0, 0});
+  EXPECT_EQ(probe.pieces(), 3u);
+  const FollowRun run = simulateFollowing(path, {0, 0, 0}, {}, c, kDt, 60.0);
+  ASSERT_TRUE(run.finished);
+  EXPECT_EQ(run.stats.corner_turns, 2);
+  EXPECT_EQ(run.stats.fallbacks, 0);
+  double worst = 0.0, near1 = 1e9, near2 = 1e9;
+  for (const auto& s : run.samples) {
+    worst = std::max(worst, polylineDistance(pts, s.pose));
+    near1 = std::min(near1, std::hypot(s.pose.x - 3.0, s.pose.y));
+    near2 = std::min(near2, std::hypot(s.pose.x - 3.0, s.pose.y - 3.0));
+  }
+  // The law alone would cut the right angle by about 0.25 m.
+  EXPECT_LT(worst, c.goal_tolerance_m + 0.01);
+  EXPECT_LE(near1, c.goal_tolerance_m);
+  EXPECT_LE(near2, c.goal_tolerance_m);
+  EXPECT_LE(run.final_goal_distance_m, c.goal_tolerance_m + 1e-9);
+  EXPECT_NEAR(run.distance_m, 8.5, 0.1);
+  // A jump below corner_stop_rad is left to the law: one piece.
+  PathFollower gentle({}, c);
+  gentle.setPath(roundPolylineCorners({{0, 0}, {3, 0}, {6, 0.3}}, 0.0), {0, 0, 0});
+  EXPECT_EQ(gentle.pieces(), 1u);
 }
 
 TEST(PathFollower, NoPathMeansStopped) {
