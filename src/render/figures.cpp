@@ -49,6 +49,15 @@ std::pair<int, int> gridFor(std::size_t n) {
 constexpr double kFontPx = 12.0;
 constexpr double kTitleBandPx = 2.8 * kFontPx;  // plot.h's figure title band
 
+// The first of 'titles' (longest first) that fits a figure 'width_px' wide: the bold title
+// font is 1.5 x 12 px, about 11 px per character on average.
+std::string fittingTitle(const std::vector<std::string>& titles, int width_px) {
+  for (const auto& t : titles) {
+    if (static_cast<double>(t.size()) * 11.0 + 20.0 <= width_px) return t;
+  }
+  return titles.back();
+}
+
 }  // namespace
 
 PlotColor strategyColor(const std::vector<std::string>& strategies, const std::string& id) {
@@ -151,11 +160,11 @@ Figure trajectoryFigure(const ExperimentResults& res, std::size_t m, const World
   const int height = static_cast<int>(area_h + 75.0 + kTitleBandPx);
   Figure fig(static_cast<int>(pw * std::max<std::size_t>(1, panels.size())), height);
   fig.setFontSize(kFontPx);
-  char title[256];
-  std::snprintf(title, sizeof title,
-                "Trajectories on %s from start %d (circle: start, square: end)", map.c_str(),
-                options.trajectory_start);
-  fig.setTitle(title);
+  const std::string start = std::to_string(options.trajectory_start);
+  fig.setTitle(fittingTitle({"Trajectories on " + map + " from start " + start +
+                                 " (circle: start, square: end)",
+                             "Trajectories on " + map + ", start " + start, map},
+                            fig.width()));
   std::vector<double> ext;
   // About two image pixels per screen pixel: enough for the PNG, small enough for the SVG.
   const auto bg =
@@ -209,8 +218,11 @@ Figure barFigure(const ExperimentResults& res, BarMetric metric, const FigureOpt
              static_cast<int>(rows * options.subplot_height_px + kTitleBandPx));
   fig.setFontSize(kFontPx);
   const bool len = metric == BarMetric::PathLength;
-  fig.setTitle(std::string(len ? "Path length" : "Exploration time") +
-               " per strategy: mean ± standard deviation (dots: runs, crosses: not complete)");
+  const std::string what = len ? "Path length" : "Exploration time";
+  fig.setTitle(fittingTitle(
+      {what + " per strategy: mean ± standard deviation (dots: runs, crosses: not complete)",
+       what + ": mean ± std (dots: runs, crosses: not complete)", what + ": mean ± std"},
+      fig.width()));
   for (std::size_t m = 0; m < n; ++m) {
     Axes& ax = fig.subplot(rows, cols, static_cast<int>(m));
     const auto strategies = strategiesOnMap(res, m);
@@ -266,9 +278,11 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
   Figure fig(cols * options.subplot_width_px,
              static_cast<int>(rows * options.subplot_height_px + kTitleBandPx));
   fig.setFontSize(kFontPx);
-  fig.setTitle(
-      "Coverage over time: mean over the starts, band from min to max (an ended run keeps its "
-      "final coverage)");
+  fig.setTitle(fittingTitle({"Coverage over time: mean over the starts, band from min to max "
+                             "(an ended run keeps its final coverage)",
+                             "Coverage over time: mean, band from min to max",
+                             "Coverage over time"},
+                            fig.width()));
   for (std::size_t m = 0; m < n; ++m) {
     Axes& ax = fig.subplot(rows, cols, static_cast<int>(m));
     const auto strategies = strategiesOnMap(res, m);
