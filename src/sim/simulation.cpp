@@ -309,6 +309,13 @@ bool Simulation::step() {
             ? RobotMode::Turning
             : (std::abs(wheels.left) + std::abs(wheels.right) > 1e-9 ? RobotMode::Driving
                                                                      : RobotMode::Stopped);
+  } else if (backup_left_m_ > 0.0) {
+    // Bumper reflex after a contact: back off straight a little before following again, so
+    // the body can leave the obstacle it touched (the scanner maps it meanwhile).
+    const double v = -0.5 * config_.robot.cruise_speed_mps;
+    wheels = {v, v};
+    mode = RobotMode::Driving;
+    backup_left_m_ -= std::abs(v) * dt_;
   } else if (scan_beams_left_ == 0 && has_goal_) {
     const FollowCommand cmd = follower_.step(pose_, dt_);
     wheels = cmd.wheels;
@@ -337,6 +344,8 @@ bool Simulation::step() {
       contact_event_ = true;
       events_.push_back({time_s_, "contact", fmt("x=%.3f y=%.3f", next.x, next.y)});
     }
+    // A contact while backing off ends the reflex; a contact while driving starts one.
+    backup_left_m_ = backup_left_m_ > 0.0 ? 0.0 : config_.limits.contact_backoff_m;
     in_contact_ = true;
     wheels = {0.0, 0.0};
     mode = RobotMode::Stopped;

@@ -121,6 +121,7 @@ class Simulation {
   // Events carried to the next decision.
   bool contact_event_ = false;
   bool in_contact_ = false;
+  double backup_left_m_ = 0.0;
   bool goal_reached_event_ = false;
   bool follow_failed_event_ = false;
   bool scan_finished_event_ = false;

@@ -124,6 +124,13 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   return world;
 }
 
+const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) const {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  auto it = candidates_.find(radius_m);
+  if (it == candidates_.end()) it = candidates_.emplace(radius_m, startCandidates(*this, radius_m)).first;
+  return it->second;
+}
+
 std::vector<std::uint32_t> startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
   std::vector<std::int32_t> region(world.truth.size(), -1);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,15 @@ struct World {
   std::vector<std::size_t> component_size;
   /// Distance from each cell centre to the nearest occupied cell centre (or the border). [Units: m]
   Grid<float> clearance;
+
+ private:
+  mutable std::mutex cache_mutex_;
+  mutable std::map<double, std::vector<std::uint32_t>> candidates_;
+
+ public:
+
+  /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
+  const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
 
   /// Builds the components and the clearance of 'truth'.
   static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth);
