@@ -44,7 +44,8 @@ ParameterList describeParameters(SimConfig& c) {
                  "A run without new knowledge or motion for this long ends 'stuck' [s]", 1e-3,
                  1e7});
   out.push_back({"sim.contact_backoff_m", &c.limits.contact_backoff_m,
-                 "Distance the robot backs off after a contact before following again [m]", 0.0, 5.0});
+                 "Distance the robot backs off after a contact before following again [m]", 0.0,
+                 5.0});
   out.push_back({"sim.timeline_period_s", &c.limits.timeline_period_s,
                  "Period of timeline samples [s]", 1e-3, 1e4});
   out.push_back({"map.resolution_m", &c.map.resolution_m,

@@ -23,7 +23,8 @@ struct RunLimits {
   double stuck_time_s = 120.0;
   /// Period of the timeline samples (coverage over time). [Limit: > 0] [Units: s]
   double timeline_period_s = 1.0;
-  /// After a contact the robot backs off straight by this much before it follows again. [Limit: >= 0] [Units: m]
+  /// After a contact the robot backs off straight by this much before it follows again. [Limit: >=
+  /// 0] [Units: m]
   double contact_backoff_m = 0.15;
 };
 

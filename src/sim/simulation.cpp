@@ -209,6 +209,13 @@ void Simulation::plan(ReplanReason reason) {
     events_.push_back({time_s_, "replan",
                        std::string(replanReasonName(reason)) +
                            fmt(" goal=%.3f,%.3f", g.cellCenter(r.goal).x, g.cellCenter(r.goal).y)});
+  } else if (r.status == FrontierSearchStatus::NoReachableFrontier && !scanned_here_) {
+    // Before declaring the map explored, look once more with a full stationary turn from
+    // here: a moving scanner leaves gaps that one revolution in place may still open.
+    events_.push_back(
+        {time_s_, "replan", std::string(replanReasonName(reason)) + " none reachable: final scan"});
+    scan_beams_left_ = scanner_.beamsPerRevolution();
+    events_.push_back({time_s_, "final_scan_start", ""});
   } else if (r.status == FrontierSearchStatus::NoReachableFrontier) {
     // No valid frontier is reachable: exploration is complete.
     events_.push_back({time_s_, "replan",
@@ -258,6 +265,7 @@ bool Simulation::step() {
   ++beam_index_;
   if (scan_beams_left_ > 0 && --scan_beams_left_ == 0) {
     scan_finished_event_ = true;
+    scanned_here_ = true;
     events_.push_back({time_s_, "scan_end", ""});
   }
 
@@ -352,7 +360,10 @@ bool Simulation::step() {
   } else {
     const double u = 0.5 * (wheels.left + wheels.right);
     metrics_.path_length_m += std::abs(u) * dt_;
-    if (std::abs(u) > 1e-9) in_contact_ = false;
+    if (std::abs(u) > 1e-9) {
+      in_contact_ = false;
+      scanned_here_ = false;
+    }
     pose_ = next;
   }
   wheels_ = wheels;

@@ -121,6 +121,8 @@ class Simulation {
   // Events carried to the next decision.
   bool contact_event_ = false;
   bool in_contact_ = false;
+  // True after a full stationary revolution, until the robot moves.
+  bool scanned_here_ = false;
   double backup_left_m_ = 0.0;
   bool goal_reached_event_ = false;
   bool follow_failed_event_ = false;

@@ -127,7 +127,8 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
 const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   auto it = candidates_.find(radius_m);
-  if (it == candidates_.end()) it = candidates_.emplace(radius_m, startCandidates(*this, radius_m)).first;
+  if (it == candidates_.end())
+    it = candidates_.emplace(radius_m, startCandidates(*this, radius_m)).first;
   return it->second;
 }
 

@@ -31,7 +31,6 @@ struct World {
   mutable std::map<double, std::vector<std::uint32_t>> candidates_;
 
  public:
-
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
   const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
 

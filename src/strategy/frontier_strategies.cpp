@@ -27,7 +27,8 @@ class FrontierStrategy final : public Strategy {
     // A blocked path or a contact is replanned at once, without stopping, in every strategy.
     if (e.contact || e.path_blocked || e.follow_failed) return StrategyAction::Replan;
     if (e.scan_finished || e.idle) return StrategyAction::Replan;
-    if (e.goal_reached) return policy_.stop_at_goal ? StrategyAction::StopAndScan : StrategyAction::Replan;
+    if (e.goal_reached)
+      return policy_.stop_at_goal ? StrategyAction::StopAndScan : StrategyAction::Replan;
     if (e.goal_explored && policy_.replan_when_explored) return StrategyAction::Replan;
     return StrategyAction::Continue;
   }
@@ -40,16 +41,26 @@ class FrontierStrategy final : public Strategy {
 }  // namespace
 
 void registerBuiltinStrategies(StrategyRegistry& registry) {
-  auto add = [&registry](const std::string& id, const std::string& description, FrontierPolicy policy) {
-    registry.add(id, description, [id, policy] { return std::make_unique<FrontierStrategy>(id, policy); });
+  auto add = [&registry](const std::string& id, const std::string& description,
+                         FrontierPolicy policy) {
+    registry.add(id, description,
+                 [id, policy] { return std::make_unique<FrontierStrategy>(id, policy); });
   };
-  add("ssrg", "Stop-scan-replanning-go: stop and scan at each goal, keep going when the goal is explored en route",
+  add("ssrg",
+      "Stop-scan-replanning-go: stop and scan at each goal, keep going when the goal is explored "
+      "en route",
       {true, false});
-  add("srg", "Scan-replanning-go: replan at once at each goal, keep going when the goal is explored en route",
+  add("srg",
+      "Scan-replanning-go: replan at once at each goal, keep going when the goal is explored en "
+      "route",
       {false, false});
-  add("crs", "Continuously-replanning-with-stopping: stop and scan at each goal, replan when the goal is explored",
+  add("crs",
+      "Continuously-replanning-with-stopping: stop and scan at each goal, replan when the goal is "
+      "explored",
       {true, true});
-  add("cr", "Continuously-replanning: never stop, replan at each goal and when the goal is explored", {false, true});
+  add("cr",
+      "Continuously-replanning: never stop, replan at each goal and when the goal is explored",
+      {false, true});
   registerOperatorStrategy(registry);
 }
 

@@ -8,13 +8,20 @@ namespace exsim {
 
 const char* replanReasonName(ReplanReason reason) {
   switch (reason) {
-    case ReplanReason::Initial: return "initial";
-    case ReplanReason::GoalReached: return "goal_reached";
-    case ReplanReason::GoalExplored: return "goal_explored";
-    case ReplanReason::PathBlocked: return "path_blocked";
-    case ReplanReason::Contact: return "contact";
-    case ReplanReason::FollowFailed: return "follow_failed";
-    case ReplanReason::NoPath: return "no_path";
+    case ReplanReason::Initial:
+      return "initial";
+    case ReplanReason::GoalReached:
+      return "goal_reached";
+    case ReplanReason::GoalExplored:
+      return "goal_explored";
+    case ReplanReason::PathBlocked:
+      return "path_blocked";
+    case ReplanReason::Contact:
+      return "contact";
+    case ReplanReason::FollowFailed:
+      return "follow_failed";
+    case ReplanReason::NoPath:
+      return "no_path";
   }
   return "unknown";
 }
@@ -30,7 +37,8 @@ ReplanReason Strategy::replanReason(const StrategyEvents& e) const {
   return ReplanReason::NoPath;
 }
 
-void StrategyRegistry::add(const std::string& id, const std::string& description, StrategyFactory factory) {
+void StrategyRegistry::add(const std::string& id, const std::string& description,
+                           StrategyFactory factory) {
   if (contains(id)) throw std::logic_error("strategy '" + id + "' is registered twice");
   entries_.push_back({id, description, std::move(factory)});
 }

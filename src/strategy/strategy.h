@@ -21,7 +21,15 @@ enum class StrategyAction {
 };
 
 /// Why a plan was made; counted per run.
-enum class ReplanReason { Initial, GoalReached, GoalExplored, PathBlocked, Contact, FollowFailed, NoPath };
+enum class ReplanReason {
+  Initial,
+  GoalReached,
+  GoalExplored,
+  PathBlocked,
+  Contact,
+  FollowFailed,
+  NoPath
+};
 
 /// The name of a replan reason as written in results ("goal_reached", ...).
 const char* replanReasonName(ReplanReason reason);
