@@ -309,7 +309,8 @@ void addFollowCommands(CLI::App& app) {
                          "on an empty plane; draw the track and print metrics");
   cmd->add_option("--path", opt->path, std::string("The path: ") + kPathHelp)->required();
   cmd->add_option("--start", opt->start,
-                  "Start pose X,Y,THETA [m, m, rad or e.g. 90deg]; default: the path's start");
+                  "Start pose X,Y,THETA [m, m, rad or e.g. 90deg], --start=-1,0,0 for a negative "
+                  "X; default: the path's start");
   cmd->add_option("--set", opt->sets,
                   "KEY=VALUE for robot.* and controller.* parameters (repeatable)");
   cmd->add_option("--dt", opt->dt,
