@@ -14,10 +14,6 @@ bool isDark(DebugColor c) {
   return 0.299 * c.r + 0.587 * c.g + 0.114 * c.b < 80.0;
 }
 
-bool isSaturated(DebugColor c) {
-  return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) > 90;
-}
-
 void setColor(cairo_t* cr, DebugColor c) {
   cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
 }
@@ -30,7 +26,9 @@ std::vector<DebugColor> shrinkRaster(const std::vector<DebugColor>& px, int w, i
   const int ow = (w + block - 1) / block, oh = (h + block - 1) / block;
   const std::size_t n = static_cast<std::size_t>(ow) * static_cast<std::size_t>(oh);
   std::vector<std::uint32_t> sum_r(n, 0), sum_g(n, 0), sum_b(n, 0), count(n, 0);
-  // 2 = a dark colour was kept, 1 = a saturated one, 0 = none yet.
+  // 2 = a dark colour was kept, 0 = none yet. (Frontier colours are not preferred: at 1 cm
+  // every sliver between two beams is a frontier, and a block rule that kept them would paint
+  // the whole explored area green.)
   std::vector<std::uint8_t> rank(n, 0);
   std::vector<DebugColor> kept(n);
   for (int y = 0; y < h; ++y) {

@@ -16,9 +16,9 @@ struct ViewRect {
 
 /// A DebugDraw onto an anti-aliased Cairo frame of width x height pixels showing 'view' at
 /// one scale on both axes (centred, letterboxed): the video renderer's canvas. Rasters
-/// larger than the frame are shrunk block by block, a dark cell winning over a saturated
-/// one (frontiers), which wins over the block's mean colour, so walls and frontiers stay
-/// visible at any scale. A raster passed again with the same version is not converted again.
+/// larger than the frame are shrunk block by block, a dark cell (a wall) winning over the
+/// block's mean colour, so walls stay visible at any scale. A raster passed again with the same
+/// version is not converted again.
 class CairoDraw final : public DebugDraw {
  public:
   CairoDraw(int width_px, int height_px, ViewRect view);
@@ -58,8 +58,8 @@ class CairoDraw final : public DebugDraw {
 
 /// Shrinks a raster of w x h colours (row 0 at the bottom, as DebugDraw rasters) by an
 /// integer 'block' into ceil(w / block) x ceil(h / block) colours (same row order), with the
-/// rule of CairoDraw: dark (luminance < 80) wins, then saturated (max - min channel > 90),
-/// else the mean. The first dark or saturated colour met in a block is kept.
+/// rule of CairoDraw: the first dark colour (luminance < 80) met in a block wins, else the
+/// block's mean colour.
 std::vector<DebugColor> shrinkRaster(const std::vector<DebugColor>& pixels, int w, int h, int block,
                                      int* out_w, int* out_h);
 

@@ -344,7 +344,7 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
     }
     ax.setXLimits(0.0, t_end);
     ax.setYLimits(0.0, top * 1.04);
-    ax.setLegend(LegendPosition::OutsideRight);
+    ax.setLegend(LegendPosition::Best);
     ax.setTitle(mapStem(res.spec.maps[m]));
     ax.setXLabel("time [s]");
     ax.setYLabel("coverage [%]");

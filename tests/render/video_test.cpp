@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "experiment/experiment.h"
@@ -132,13 +131,14 @@ TEST(Video, TamperedRecordingFailsLoudlyAndLeavesNoFile) {
   const std::string run = recordRun(dir.path());
   // Claim a path one millimetre longer than the run drove.
   std::string json = test::slurp(run + "/run.json");
-  const std::regex re("\"path_length_m\": ([0-9.eE+-]+)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(json, m, re));
-  const double len = std::stod(m[1].str());
+  const std::string key = "\"path_length_m\": ";
+  const std::size_t at = json.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = json.find_first_of(",\n", at + key.size());
+  const double len = std::stod(json.substr(at + key.size(), end - at - key.size()));
   char buf[64];
-  std::snprintf(buf, sizeof buf, "\"path_length_m\": %.17g", len + 1e-3);
-  json = std::regex_replace(json, re, buf, std::regex_constants::format_first_only);
+  std::snprintf(buf, sizeof buf, "%.17g", len + 1e-3);
+  json.replace(at + key.size(), end - at - key.size(), buf);
   std::ofstream(run + "/run.json") << json;
   const std::string out = (dir.path() / "clip.mp4").string();
   VideoOptions o;
