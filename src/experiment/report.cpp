@@ -369,10 +369,13 @@ std::vector<MapRuns> groupRuns(const ExperimentResults& res) {
     if (static_cast<std::size_t>(r.run.start_index) >= maps[r.run.map_index].by_start.size())
       continue;
     maps[r.run.map_index].by_start[static_cast<std::size_t>(r.run.start_index)][r.run.strategy] = i;
-    if (isComplete(r.result)) area[r.run.map_index].push_back(r.result.metrics.explored_area_m2);
+    // Explored area over coverage estimates the free area of the start's component, from any
+    // run, complete or not (a map whose runs all got stuck is still large).
+    const RunMetrics& x = r.result.metrics;
+    if (x.coverage > 0.01) area[r.run.map_index].push_back(x.explored_area_m2 / x.coverage);
   }
   for (std::size_t m = 0; m < maps.size(); ++m) {
-    maps[m].area_m2 = mean(area[m]);
+    maps[m].area_m2 = median(area[m]);
     if (!area[m].empty()) areas.emplace_back(maps[m].area_m2, m);
   }
   // The larger half (floor) by explored area: with the paper's five maps, the two campus maps.
@@ -703,7 +706,7 @@ std::string pText(double p) {
 std::string findingTable(const Finding& f) {
   std::ostringstream os;
   if (f.unit == "tau") {
-    os << "| map | large | area [m²] | starts (left out) | " << f.holds_label << " | "
+    os << "| map | large | free area [m²] | starts (left out) | " << f.holds_label << " | "
        << f.fails_label << " | tau = 0 | mean tau | p | verdict |\n"
        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const FindingRow& r : f.rows) {
@@ -715,7 +718,7 @@ std::string findingTable(const Finding& f) {
     }
     return os.str();
   }
-  os << "| map | large | area [m²] | starts paired (left out) | " << f.holds_label << " | "
+  os << "| map | large | free area [m²] | starts paired (left out) | " << f.holds_label << " | "
      << f.fails_label << " | ties | mean " << f.a_label << " [" << f.unit << "] | mean "
      << f.b_label << " [" << f.unit
      << "] | mean difference | mean relative difference | p | "
@@ -796,10 +799,10 @@ std::string reportMarkdown(const ExperimentResults& res,
   for (std::size_t m = 0; m < spec.maps.size(); ++m) {
     os << "\n### " << map_names[m] << "\n\n";
     os << "| strategy | n | complete | path length [m] | median | min – max | time [s] | median "
-          "| min – max | coverage | heading change [rad/m] |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "| min – max | coverage | swept coverage | heading change [rad/m] |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& s : all_strategies) {
-      std::vector<double> len, time, cov, turn;
+      std::vector<double> len, time, cov, swept, turn;
       std::size_t complete = 0;
       for (std::size_t i = 0; i < res.records.size(); ++i) {
         const auto& r = res.records[i];
@@ -807,6 +810,7 @@ std::string reportMarkdown(const ExperimentResults& res,
         len.push_back(r.result.metrics.path_length_m);
         time.push_back(r.result.metrics.exploration_time_s);
         cov.push_back(r.result.metrics.coverage);
+        swept.push_back(r.result.metrics.swept_coverage);
         turn.push_back(res.shapes[i].heading_change_per_m);
         complete += isComplete(r.result);
       }
@@ -816,7 +820,7 @@ std::string reportMarkdown(const ExperimentResults& res,
          << fmt("%.2f", l.median) << " | " << fmt("%.2f – %.2f", l.min, l.max) << " | "
          << pm(t, "%.1f") << " | " << fmt("%.1f", t.median) << " | "
          << fmt("%.1f – %.1f", t.min, t.max) << " | " << fmt("%.1f%%", 100 * mean(cov)) << " | "
-         << fmt("%.3f", mean(turn)) << " |\n";
+         << fmt("%.1f%%", 100 * mean(swept)) << " | " << fmt("%.3f", mean(turn)) << " |\n";
     }
   }
 
@@ -839,6 +843,8 @@ std::string reportMarkdown(const ExperimentResults& res,
           caption = "Exploration time, mean ± standard deviation (paper Fig. 10)";
         } else if (stem == "coverage") {
           caption = "Coverage over time";
+        } else if (stem == "swept_coverage") {
+          caption = "Swept coverage over time (free cells in blocks some beam has seen)";
         }
         os << "### " << caption << "\n\n![" << stem << "](" << f << ")";
         if (std::find(figure_files.begin(), figure_files.end(), svg.string()) != figure_files.end())
@@ -866,7 +872,7 @@ std::string reportMarkdown(const ExperimentResults& res,
     if (f.id != "a3") {
       os << findingTable(f) << "\n";
     } else {
-      os << "| map | large | area [m²] | starts paired | mean relative excess of the "
+      os << "| map | large | free area [m²] | starts paired | mean relative excess of the "
             "non-stopping path length |\n|---|---|---:|---:|---:|\n";
       for (const FindingRow& r : f.rows) {
         os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | " << fmt("%.1f", r.area_m2)
@@ -878,7 +884,8 @@ std::string reportMarkdown(const ExperimentResults& res,
     }
     os << "**Overall: " << verdictName(f.overall) << "** — " << f.summary << ".\n\n";
   }
-  os << "Large maps (the larger half by mean explored area): ";
+  os << "Large maps (the larger half by free area, estimated per run as explored area over "
+        "coverage): ";
   {
     std::vector<std::string> large;
     const auto maps = groupRuns(res);

@@ -114,7 +114,8 @@ struct FindingRow {
   std::string map;
   /// One of the larger half of the maps by explored area (see analyzeFindings).
   bool large = false;
-  /// Mean explored area of the map's complete runs. [Units: m^2]
+  /// Free area of the start's component, the median over the map's runs of explored area
+  /// over coverage. [Units: m^2]
   double area_m2 = 0.0;
   /// Starts left out because a run needed for the pair did not end complete.
   std::size_t excluded = 0;
@@ -152,7 +153,7 @@ struct Finding {
 ///     strategies' path lengths and times; the implication holds at a start when tau > 0).
 /// Group values are the mean over the group's strategies at that start; a start is used only
 /// when all of them ended complete. "Large" maps are the floor(n/2) maps with the largest
-/// mean explored area.
+/// free area (FindingRow::area_m2).
 std::vector<Finding> analyzeFindings(const ExperimentResults& results,
                                      const VerdictRule& rule = {});
 

@@ -161,10 +161,10 @@ Figure trajectoryFigure(const ExperimentResults& res, std::size_t m, const World
   Figure fig(static_cast<int>(pw * std::max<std::size_t>(1, panels.size())), height);
   fig.setFontSize(kFontPx);
   const std::string start = std::to_string(options.trajectory_start);
-  fig.setTitle(fittingTitle({"Trajectories on " + map + " from start " + start +
-                                 " (circle: start, square: end)",
-                             "Trajectories on " + map + ", start " + start, map},
-                            fig.width()));
+  fig.setTitle(fittingTitle(
+      {"Trajectories on " + map + " from start " + start + " (circle: start, square: end)",
+       "Trajectories on " + map + ", start " + start, map},
+      fig.width()));
   std::vector<double> ext;
   // About two image pixels per screen pixel: enough for the PNG, small enough for the SVG.
   const auto bg =
@@ -272,16 +272,18 @@ Figure barFigure(const ExperimentResults& res, BarMetric metric, const FigureOpt
   return fig;
 }
 
-Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options) {
+Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options,
+                      CoverageMetric metric) {
+  const bool swept = metric == CoverageMetric::Swept;
   const std::size_t n = res.spec.maps.size();
   const auto [rows, cols] = gridFor(n);
   Figure fig(cols * options.subplot_width_px,
              static_cast<int>(rows * options.subplot_height_px + kTitleBandPx));
   fig.setFontSize(kFontPx);
-  fig.setTitle(fittingTitle({"Coverage over time: mean over the starts, band from min to max "
-                             "(an ended run keeps its final coverage)",
-                             "Coverage over time: mean, band from min to max",
-                             "Coverage over time"},
+  const std::string what = swept ? "Swept coverage" : "Coverage";
+  fig.setTitle(fittingTitle({what + " over time: mean over the starts, band from min to max "
+                                    "(an ended run keeps its final coverage)",
+                             what + " over time: mean, band from min to max", what + " over time"},
                             fig.width()));
   for (std::size_t m = 0; m < n; ++m) {
     Axes& ax = fig.subplot(rows, cols, static_cast<int>(m));
@@ -307,14 +309,17 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
         for (std::size_t i = 0; i < grid.size(); ++i) {
           const double t = grid[i];
           while (j + 1 < tl.size() && tl[j + 1].t <= t) ++j;
+          auto cov = [swept](const TimelineSample& x) {
+            return swept ? x.swept_coverage : x.coverage;
+          };
           double v;
           if (t <= tl.front().t) {
-            v = tl.front().t > 0 ? tl.front().coverage * t / tl.front().t : tl.front().coverage;
+            v = tl.front().t > 0 ? cov(tl.front()) * t / tl.front().t : cov(tl.front());
           } else if (j + 1 >= tl.size()) {
-            v = tl.back().coverage;
+            v = cov(tl.back());
           } else {
             const double a = (t - tl[j].t) / (tl[j + 1].t - tl[j].t);
-            v = tl[j].coverage + a * (tl[j + 1].coverage - tl[j].coverage);
+            v = cov(tl[j]) + a * (cov(tl[j + 1]) - cov(tl[j]));
           }
           c[i] = 100.0 * v;
         }
@@ -347,7 +352,7 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
     ax.setLegend(LegendPosition::Best);
     ax.setTitle(mapStem(res.spec.maps[m]));
     ax.setXLabel("time [s]");
-    ax.setYLabel("coverage [%]");
+    ax.setYLabel(swept ? "swept coverage [%]" : "coverage [%]");
   }
   return fig;
 }
@@ -377,6 +382,12 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
   save(barFigure(res, BarMetric::PathLength, options), "path_length");
   save(barFigure(res, BarMetric::ExplorationTime, options), "exploration_time");
   save(coverageFigure(res, options), "coverage");
+  // Runs written before swept coverage existed read it back as the cell coverage.
+  bool has_swept = false;
+  for (const auto& r : res.records) {
+    for (const auto& x : r.result.timeline) has_swept = has_swept || x.swept_coverage != x.coverage;
+  }
+  if (has_swept) save(coverageFigure(res, options, CoverageMetric::Swept), "swept_coverage");
   return written;
 }
 

@@ -58,13 +58,22 @@ enum class BarMetric { PathLength, ExplorationTime };
 Figure barFigure(const ExperimentResults& results, BarMetric metric,
                  const FigureOptions& options = {});
 
+/// Which coverage a coverage figure shows.
+enum class CoverageMetric {
+  /// Known free cells over the free cells of the start's component (SPEC 8).
+  Cells,
+  /// The same counted by swept blocks (RunMetrics::swept_coverage): the robot's scale.
+  Swept,
+};
+
 /// Coverage over time per strategy: the mean over the starts with a min-max band (a finished
 /// run keeps its final coverage), one subplot per map.
-Figure coverageFigure(const ExperimentResults& results, const FigureOptions& options = {});
+Figure coverageFigure(const ExperimentResults& results, const FigureOptions& options = {},
+                      CoverageMetric metric = CoverageMetric::Cells);
 
 /// Writes every figure into 'out_dir' (created) as PNG and/or SVG: trajectories_<map>,
-/// path_length, exploration_time, coverage. Returns the files written, relative to
-/// 'relative_to' when given (else as written).
+/// path_length, exploration_time, coverage, swept_coverage (when the runs recorded it). Returns the
+/// files written, relative to 'relative_to' when given (else as written).
 std::vector<std::string> writeExperimentFigures(const ExperimentResults& results,
                                                 const std::string& out_dir,
                                                 const FigureOptions& options = {},

@@ -294,13 +294,15 @@ VideoResult renderRunVideo(const std::string& run_dir, const std::string& out_pa
     const auto& tl = recorded.timeline;
     while (timeline_i + 1 < tl.size() && tl[timeline_i + 1].t <= sim.time() + 1e-9) ++timeline_i;
     const double coverage = tl.empty() ? 0.0 : tl[timeline_i].coverage;
+    const double swept = tl.empty() ? 0.0 : tl[timeline_i].swept_coverage;
     const char* mode = sim.status() != RunStatus::Running ? runStatusName(sim.status())
                        : sim.scanning()                   ? "scanning"
                                                           : robotModeName(sim.mode());
-    draw.overlayText({rs.strategy + " on " + map_name,
-                      fmt("t = %.1f s   path = %.2f m", sim.time(), sim.metrics().path_length_m),
-                      fmt("coverage = %.1f %%   %s", 100.0 * coverage, mode)},
-                     font_px);
+    draw.overlayText(
+        {rs.strategy + " on " + map_name,
+         fmt("t = %.1f s   path = %.2f m", sim.time(), sim.metrics().path_length_m),
+         fmt("coverage = %.1f %% (swept %.1f %%)   %s", 100.0 * coverage, 100.0 * swept, mode)},
+        font_px);
     draw.copyRgb(rgb);
     if (!pipe.write(rgb)) fail("ffmpeg stopped reading frames (see its message above)");
     ++res.frames;

@@ -215,6 +215,7 @@ ExperimentResults syntheticResults() {
         r.metrics.path_length_m = len;
         r.metrics.exploration_time_s = time;
         r.metrics.explored_area_m2 = m == 0 ? 300.0 : 100.0;
+        r.metrics.coverage = 1.0;  // so the free area is the explored area
         PathShape shape;
         shape.heading_change_per_m = nonstop ? 2.0 : 1.0;
         res.records.push_back(rec);

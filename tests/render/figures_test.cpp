@@ -125,7 +125,7 @@ ExperimentResults syntheticExperiment(const std::string& dir) {
       s.t = a * time;
       s.pose = {from.x + a * (to.x - from.x), from.y + a * (to.y - from.y), 0.0};
       r.trajectory.push_back(s);
-      r.timeline.push_back({a * time, a * len, 0.0, 0.9 * a, 0});
+      r.timeline.push_back({a * time, a * len, 0.0, 0.9 * a, 0, 0.95 * a});
     }
     res.records.push_back(rec);
     res.shapes.push_back({});
@@ -160,7 +160,9 @@ TEST(Figures, EveryFileDecodesWithItsSizeAndContent) {
                                       "figures/exploration_time.png",
                                       "figures/exploration_time.svg",
                                       "figures/coverage.png",
-                                      "figures/coverage.svg"};
+                                      "figures/coverage.svg",
+                                      "figures/swept_coverage.png",
+                                      "figures/swept_coverage.svg"};
   EXPECT_EQ(got, want);
 
   const FigureOptions o;
