@@ -36,7 +36,9 @@ BodyTwist operatorCommand(bool forward, bool back, bool left, bool right, const 
 /// count again only once pressed again), F or Enter asks to finish the run.
 class OperatorInput {
  public:
+  /// A key went down (Space and F/Enter act at once; the others are held).
   void press(ViewerKey key);
+  /// A key went up.
   void release(ViewerKey key);
   /// The command for the keys held now.
   BodyTwist command(const RobotConfig& robot, const OperatorControlConfig& control = {}) const;

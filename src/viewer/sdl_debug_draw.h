@@ -26,6 +26,7 @@ class SdlDebugDraw final : public DebugDraw {
 
   /// The view used by the next calls.
   void setView(const ViewTransform& view) { view_ = view; }
+  /// The view in use.
   const ViewTransform& view() const { return view_; }
   /// Cells uploaded into textures so far (for the stats line).
   std::uint64_t uploadedCells() const { return uploaded_cells_; }
