@@ -115,6 +115,12 @@ ExperimentSpec loadExperiment(const std::string& path) {
       throw InputError(at(path, root["strategies"]) + ": strategies: unknown strategy '" + id +
                        "', expected one of " + known);
     }
+    if (defaultStrategyRegistry().create(id)->manual()) {
+      throw InputError(
+          at(path, root["strategies"]) + ": strategies: '" + id +
+          "' is driven by hand; record it with exsim view --operator --out DIR and list DIR "
+          "under operator_runs");
+    }
     spec.strategies.push_back(id);
   }
   if (root["operator_runs"]) {
