@@ -165,7 +165,9 @@ TEST(Simulation, KnowledgeIsNeverWrongAndTheBodyNeverOverlapsTheTruth) {
     ASSERT_FALSE(discOverlapsOccupied(w->truth, {p.x, p.y}, config.robot.radius_m));
     for (std::size_t i = 0; i < w->truth.size(); ++i) {
       const CellState k = sim.knowledge().state(i);
-      if (k != CellState::Unknown) ASSERT_EQ(k, w->truth[i]) << "cell " << i;
+      if (k != CellState::Unknown) {
+        ASSERT_EQ(k, w->truth[i]) << "cell " << i;
+      }
     }
   }
 }
