@@ -397,7 +397,7 @@ bool Simulation::step() {
   return status_ == RunStatus::Running;
 }
 
-RunResult Simulation::result() const {
+RunResult Simulation::summary() const {
   RunResult r;
   r.strategy = strategy_->id();
   r.map = world_->name;
@@ -405,6 +405,11 @@ RunResult Simulation::result() const {
   r.status = status_;
   r.metrics = metrics_;
   r.metrics.fallbacks = follower_.stats().fallbacks;
+  return r;
+}
+
+RunResult Simulation::result() const {
+  RunResult r = summary();
   r.trajectory = trajectory_;
   r.timeline = timeline_;
   r.events = events_;
@@ -414,12 +419,7 @@ RunResult Simulation::result() const {
 RunResult Simulation::run() {
   while (step()) {
   }
-  RunResult r;
-  r.strategy = strategy_->id();
-  r.map = world_->name;
-  r.start = start_;
-  r.status = status_;
-  r.metrics = metrics_;
+  RunResult r = summary();
   r.trajectory = std::move(trajectory_);
   r.timeline = std::move(timeline_);
   r.events = std::move(events_);

@@ -80,6 +80,8 @@ class Simulation {
   void finishManual();
 
  private:
+  // Everything of the result but the recorded series.
+  RunResult summary() const;
   void plan(ReplanReason reason);
   void startScan(bool is_stop);
   bool pathBlocked();
