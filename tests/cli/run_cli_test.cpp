@@ -10,33 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun runExsim(const std::string& args) {
-  const fs::path err_file =
-      fs::temp_directory_path() / ("exsim_run_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(EXSIM_BIN) + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return r;
-}
+using exsim_cli_test::CliRun;
+using exsim_cli_test::runExsim;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
