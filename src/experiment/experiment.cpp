@@ -226,6 +226,8 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     }
     m.fallbacks = j.at("fallbacks").get<int>();
     m.contacts = j.at("contacts").get<int>();
+    m.holds = j.value("holds", 0);
+    m.time_held_s = j.value("time_held_s", 0.0);
     m.time_stopped_s = j.at("time_stopped_s").get<double>();
     m.time_driving_s = j.at("time_driving_s").get<double>();
     m.time_turning_s = j.at("time_turning_s").get<double>();
@@ -423,7 +425,9 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   std::ostringstream os;
   os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,"
-        "explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,contacts,time_stopped_s,"
+        "explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,contacts,holds,time_held_"
+        "s,"
+        "time_stopped_s,"
         "time_driving_s,"
         "time_turning_s,"
         "max_wheel_speed_mps,beams,planning_wall_s,wall_s\n";
@@ -436,9 +440,9 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
        << runStatusName(r.status) << ',' << f6(m.path_length_m) << ',' << f6(m.exploration_time_s)
        << ',' << f6(m.explored_area_m2) << ',' << f6(m.coverage) << ',' << f6(m.swept_coverage)
        << ',' << m.stops << ',' << m.replans << ',' << m.fallbacks << ',' << m.contacts << ','
-       << f6(m.time_stopped_s) << ',' << f6(m.time_driving_s) << ',' << f6(m.time_turning_s) << ','
-       << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.planning_wall_s) << ','
-       << f6(m.wall_s) << '\n';
+       << m.holds << ',' << f6(m.time_held_s) << ',' << f6(m.time_stopped_s) << ','
+       << f6(m.time_driving_s) << ',' << f6(m.time_turning_s) << ',' << f6(m.max_wheel_speed_mps)
+       << ',' << m.beams << ',' << f6(m.planning_wall_s) << ',' << f6(m.wall_s) << '\n';
   }
   return os.str();
 }

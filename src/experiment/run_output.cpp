@@ -66,6 +66,8 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["replans_by_reason"] = reasons;
   j["fallbacks"] = m.fallbacks;
   j["contacts"] = m.contacts;
+  j["holds"] = m.holds;
+  j["time_held_s"] = m.time_held_s;
   j["time_stopped_s"] = m.time_stopped_s;
   j["time_driving_s"] = m.time_driving_s;
   j["time_turning_s"] = m.time_turning_s;

@@ -16,33 +16,40 @@ double gap(double p, double a, double len) {
 
 }  // namespace
 
+CellRun discRowOverlap(const GridGeometry& g, Vec2 center, double radius_m, int y) {
+  const double res = g.resolution;
+  const double r2 = radius_m * radius_m;
+  const double dy2 = gap(center.y, g.origin_y + y * res, res);
+  if (!(radius_m > 0.0) || dy2 >= r2) return {};
+  // The cells of this row that overlap the disc form one run around the centre: those whose
+  // x interval meets (cx - w, cx + w). The floor() ends are widened by one cell and the
+  // cells near them decided by the exact test, so rounding cannot add or drop a cell.
+  const double w = std::sqrt(r2 - dy2);
+  CellRun run;
+  run.lo = static_cast<int>(std::floor((center.x - w - g.origin_x) / res)) - 1;
+  run.hi = static_cast<int>(std::floor((center.x + w - g.origin_x) / res)) + 1;
+  auto overlaps = [&](int x) { return gap(center.x, g.origin_x + x * res, res) + dy2 < r2; };
+  while (run.lo <= run.hi && !overlaps(run.lo)) ++run.lo;
+  while (run.hi >= run.lo && !overlaps(run.hi)) --run.hi;
+  return run;
+}
+
 bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {
   const GridGeometry& g = truth.geometry();
   const double res = g.resolution;
-  const double r2 = radius_m * radius_m;
   if (!(radius_m > 0.0)) return false;
   const int row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
   const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
   const auto* cells = reinterpret_cast<const unsigned char*>(truth.data().data());
   for (int y = row_lo; y <= row_hi; ++y) {
-    const double dy2 = gap(center.y, g.origin_y + y * res, res);
-    if (dy2 >= r2) continue;
-    // The cells of this row that overlap the disc form one run around the centre: those whose
-    // x interval meets (cx - w, cx + w). The floor() ends are widened by one cell and the
-    // cells near them decided by the exact test, so rounding cannot add or drop a cell.
-    const double w = std::sqrt(r2 - dy2);
-    int lo = static_cast<int>(std::floor((center.x - w - g.origin_x) / res)) - 1;
-    int hi = static_cast<int>(std::floor((center.x + w - g.origin_x) / res)) + 1;
-    auto overlaps = [&](int x) { return gap(center.x, g.origin_x + x * res, res) + dy2 < r2; };
-    while (lo <= hi && !overlaps(lo)) ++lo;
-    while (hi >= lo && !overlaps(hi)) --hi;
-    if (lo > hi) continue;
+    const CellRun run = discRowOverlap(g, center, radius_m, y);
+    if (run.empty()) continue;
     // Any overlapping cell outside the grid counts as occupied.
-    if (y < 0 || y >= g.height || lo < 0 || hi >= g.width) return true;
+    if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
     const unsigned char* row =
         cells + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
-    if (std::memchr(row + lo, static_cast<int>(CellState::Occupied),
-                    static_cast<std::size_t>(hi - lo + 1))) {
+    if (std::memchr(row + run.lo, static_cast<int>(CellState::Occupied),
+                    static_cast<std::size_t>(run.hi - run.lo + 1))) {
       return true;
     }
   }

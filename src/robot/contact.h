@@ -12,4 +12,14 @@ namespace exsim {
 /// stops the robot, is counted and forces a replan (the sim's job, SPEC 6).
 bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m);
 
+/// Cells x in [lo, hi] of one grid row (lo > hi: none).
+struct CellRun {
+  int lo = 1, hi = 0;
+  bool empty() const { return lo > hi; }
+};
+
+/// The cells of grid row 'y' that overlap the disc, by the same exact test as
+/// discOverlapsOccupied (one contiguous run per row); not clipped to the grid.
+CellRun discRowOverlap(const GridGeometry& geometry, Vec2 center, double radius_m, int y);
+
 }  // namespace exsim

@@ -81,26 +81,29 @@ class PathFollower {
   /// Drops the path: the follower commands zero speeds.
   void clearPath();
   /// Zeroes the counters.
-  void resetStats() { stats_ = {}; }
+  void resetStats() { p_.stats = {}; }
 
   /// One control tick at the robot's current pose; advances s by s_dot * dt.
   FollowCommand step(const Pose2& pose, double dt_s);
+  /// Takes back the last step(): the robot did not carry out its command (a safety guard
+  /// held it), so s, the mode, the timers and the counters return to what they were.
+  void undoLastStep() { p_ = before_step_; }
 
   bool hasPath() const { return !path_.empty(); }
   const ReferencePath& path() const { return path_; }
   /// Abscissa of the virtual target along the whole path. [Units: m]
-  double abscissa() const { return offsets_.empty() ? s_ : offsets_[piece_] + s_; }
+  double abscissa() const { return offsets_.empty() ? p_.s : offsets_[p_.piece] + p_.s; }
   /// Number of pieces the path was cut into at sharp corners (1 for a smooth path).
   std::size_t pieces() const { return pieces_.size(); }
-  FollowMode mode() const { return mode_; }
-  bool finished() const { return finished_; }
+  FollowMode mode() const { return p_.mode; }
+  bool finished() const { return p_.finished; }
   /// The reason of the last fallback.
-  FallbackReason lastFallback() const { return last_reason_; }
-  const FollowStats& stats() const { return stats_; }
+  FallbackReason lastFallback() const { return p_.last_reason; }
+  const FollowStats& stats() const { return p_.stats; }
   /// The Frenet error at the last tick.
-  const FrenetError& lastError() const { return error_; }
+  const FrenetError& lastError() const { return p_.error; }
   /// The law's output at the last Drive tick.
-  const LawOutput& lastLaw() const { return law_; }
+  const LawOutput& lastLaw() const { return p_.law; }
   const RobotConfig& robotConfig() const { return robot_; }
   const ControllerConfig& controllerConfig() const { return controller_; }
 
@@ -118,18 +121,23 @@ class PathFollower {
   // The path cut at sharp corners, and where each piece starts along path_.
   std::vector<ReferencePath> pieces_;
   std::vector<double> offsets_;
-  std::size_t piece_ = 0;
-  double s_ = 0.0;  // along the current piece
-  FollowMode mode_ = FollowMode::Stopped;
-  bool finished_ = false;
-  FallbackReason last_reason_ = FallbackReason::None;
-  FrenetError error_;
-  LawOutput law_;
-  FollowStats stats_;
-  double time_s_ = 0.0;
-  double min_abs_y1_ = 0.0;
-  double progress_s_ = 0.0;
-  double progress_t_ = 0.0;
+  // Everything step() changes, kept together so undoLastStep() can restore it.
+  struct Progress {
+    std::size_t piece = 0;
+    double s = 0.0;  // along the current piece
+    FollowMode mode = FollowMode::Stopped;
+    bool finished = false;
+    FallbackReason last_reason = FallbackReason::None;
+    FrenetError error;
+    LawOutput law;
+    FollowStats stats;
+    double time_s = 0.0;
+    double min_abs_y1 = 0.0;
+    double progress_s = 0.0;
+    double progress_t = 0.0;
+  };
+  Progress p_;
+  Progress before_step_;
 };
 
 }  // namespace exsim

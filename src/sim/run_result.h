@@ -47,6 +47,10 @@ struct RunMetrics {
   int fallbacks = 0;
   /// Ticks in which the robot touched the truth and was stopped.
   int contacts = 0;
+  /// Times the motion guard held the robot (episodes), and the time held (part of the time
+  /// stopped). [Units: s]
+  int holds = 0;
+  double time_held_s = 0.0;
   /// Time stopped (scanning or waiting), driving, turning on the spot. [Units: s]
   double time_stopped_s = 0.0;
   double time_driving_s = 0.0;
@@ -81,7 +85,8 @@ struct TimelineSample {
 /// One row of events.csv.
 struct RunEvent {
   double t = 0.0;
-  /// "scan_start", "scan_end", "stop", "replan", "fallback", "contact", "end".
+  /// "scan_start", "scan_end", "stop", "replan", "fallback", "hold", "hold_released",
+  /// "contact", "end".
   std::string kind;
   std::string detail;
 };

@@ -38,6 +38,7 @@ ParameterList describeParameters(SimConfig& c) {
   describeParameters(c.smoothing, out);
   out.push_back({"planner.clearance_margin_m", &c.clearance_margin_m,
                  "Clearance added to the robot radius for the C-space [m]", 0.0, 1.0});
+  describeParameters(c.guard, out);
   out.push_back({"sim.time_limit_s", &c.limits.time_limit_s,
                  "Simulated time after which a run ends 'timeout' [s]", 1e-3, 1e7});
   out.push_back({"sim.stuck_time_s", &c.limits.stuck_time_s,

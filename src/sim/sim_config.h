@@ -10,6 +10,7 @@
 #include "planning/path_smoothing.h"
 #include "robot/robot_config.h"
 #include "sensor/scanner.h"
+#include "sim/motion_guard.h"
 
 namespace exsim {
 
@@ -47,6 +48,7 @@ struct SimConfig {
   /// Extra clearance added to the robot radius for the C-space, so following errors of a
   /// few centimetres do not become contacts. [Limit: >= 0] [Units: m]
   double clearance_margin_m = 0.08;
+  MotionGuardConfig guard;
   RunLimits limits;
   MapOptions map;
 

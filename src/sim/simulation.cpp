@@ -11,6 +11,7 @@
 #include "robot/contact.h"
 #include "robot/diff_drive.h"
 #include "robot/path_follower.h"
+#include "sim/motion_guard.h"
 
 namespace exsim {
 
@@ -247,6 +248,50 @@ bool Simulation::pathBlocked() {
   return false;
 }
 
+GuardVerdict Simulation::guardHolds(const Pose2& next) {
+  const bool translates = next.x != pose_.x || next.y != pose_.y;
+  GuardVerdict verdict = GuardVerdict::Clear;
+  if (config_.guard.enabled && !strategy_->manual() && translates) {
+    verdict = checkMotion(knowledge_, {pose_.x, pose_.y}, {next.x, next.y}, config_.robot.radius_m,
+                          config_.guard.sliver_cells);
+    if (released_left_m_ > 0.0) {
+      released_left_m_ -= std::hypot(next.x - pose_.x, next.y - pose_.y);
+      if (verdict == GuardVerdict::Unknown) verdict = GuardVerdict::Clear;
+    }
+  }
+  const double release_s = config_.guard.release_after_s > 0.0
+                               ? config_.guard.release_after_s
+                               : 1.25 * scanner_.beamsPerRevolution() * dt_;
+  if (verdict == GuardVerdict::Unknown && holding_ && time_s_ - hold_since_s_ >= release_s) {
+    // The scanner has not seen these cells for a while from here: it cannot (a narrow field
+    // of view, a minimum range), so waiting longer would not help.
+    events_.push_back({time_s_, "hold_released", fmt("after %.2f s", time_s_ - hold_since_s_)});
+    verdict = GuardVerdict::Clear;
+    released_left_m_ = config_.robot.radius_m;
+  }
+  if (verdict == GuardVerdict::Clear) {
+    // Rotations and stops keep a hold going; only a motion that is let through ends it.
+    if (translates) holding_ = false;
+    return GuardVerdict::Clear;
+  }
+  if (!holding_) {
+    holding_ = true;
+    hold_since_s_ = time_s_;
+    ++metrics_.holds;
+    events_.push_back({time_s_, "hold",
+                       std::string(guardVerdictName(verdict)) +
+                           (has_goal_ ? fmt(" %.2f m before the goal",
+                                            std::max(0.0, path_.length() - follower_.abscissa()))
+                                      : std::string())});
+  }
+  metrics_.time_held_s += dt_;
+  if (verdict == GuardVerdict::Obstacle) guard_blocked_event_ = true;
+  if (verdict == GuardVerdict::Unknown && has_goal_ &&
+      path_.length() - follower_.abscissa() <= 2.0 * config_.robot.radius_m)
+    held_near_goal_event_ = true;
+  return verdict;
+}
+
 bool Simulation::step() {
   if (status_ != RunStatus::Running) return false;
   const auto wall0 = Clock::now();
@@ -288,9 +333,10 @@ bool Simulation::step() {
     ev.goal_reached = goal_reached_event_;
     ev.contact = contact_event_;
     ev.follow_failed = follow_failed_event_;
-    ev.path_blocked = pathBlocked();
+    ev.path_blocked = pathBlocked() || guard_blocked_event_;
     ev.goal_explored = has_goal_ && !knowledge_.isValidFrontier(g.index(goal_frontier_));
     ev.idle = !has_goal_ && !ev.scan_finished && !ev.goal_reached;
+    ev.held_near_goal = held_near_goal_event_;
     const StrategyAction action = strategy_->decide({knowledge_, pose_, time_s_, ev});
     if (action == StrategyAction::Replan) {
       const ReplanReason reason =
@@ -305,9 +351,12 @@ bool Simulation::step() {
       startScan(true);
     }
     scan_finished_event_ = goal_reached_event_ = contact_event_ = follow_failed_event_ = false;
+    guard_blocked_event_ = held_near_goal_event_ = false;
   }
 
   // 3. Control.
+  FollowCommand cmd;
+  bool followed = false;
   WheelSpeeds wheels{0.0, 0.0};
   RobotMode mode = RobotMode::Stopped;
   if (strategy_->manual()) {
@@ -325,11 +374,32 @@ bool Simulation::step() {
     mode = RobotMode::Driving;
     backup_left_m_ -= std::abs(v) * dt_;
   } else if (scan_beams_left_ == 0 && has_goal_) {
-    const FollowCommand cmd = follower_.step(pose_, dt_);
+    cmd = follower_.step(pose_, dt_);
+    followed = true;
     wheels = cmd.wheels;
     mode = cmd.mode == FollowMode::TurnOnSpot ? RobotMode::Turning
            : cmd.mode == FollowMode::Drive    ? RobotMode::Driving
                                               : RobotMode::Stopped;
+  }
+
+  // 4. Move, and check the body against the truth.
+  // The wheel bounds (and the optional acceleration bound) apply to every command.
+  wheels = limitWheelSpeeds(wheels, wheels_, config_.robot, dt_);
+  Pose2 next = integrateTwist(pose_, wheelsToTwist(wheels, config_.robot.half_axle_m), dt_);
+  if (const GuardVerdict held = guardHolds(next); held != GuardVerdict::Clear) {
+    // Held: the command is not carried out, so the follower takes its tick back. Next to a
+    // known obstacle the robot backs off as after a contact (a virtual bumper) and replans;
+    // a hold while backing ends the reflex.
+    if (followed) follower_.undoLastStep();
+    followed = false;
+    backup_left_m_ = held == GuardVerdict::Obstacle && backup_left_m_ <= 0.0
+                         ? config_.limits.contact_backoff_m
+                         : 0.0;
+    wheels = {0.0, 0.0};
+    mode = RobotMode::Stopped;
+    next = pose_;
+  }
+  if (followed) {
     if (cmd.finished && !goal_reached_event_) {
       goal_reached_event_ = true;
       events_.push_back({time_s_, "goal_reached", fmt("x=%.3f y=%.3f", pose_.x, pose_.y)});
@@ -339,11 +409,6 @@ bool Simulation::step() {
       events_.push_back({time_s_, "fallback", toString(follower_.lastFallback())});
     }
   }
-
-  // 4. Move, and check the body against the truth.
-  // The wheel bounds (and the optional acceleration bound) apply to every command.
-  wheels = limitWheelSpeeds(wheels, wheels_, config_.robot, dt_);
-  const Pose2 next = integrateTwist(pose_, wheelsToTwist(wheels, config_.robot.half_axle_m), dt_);
   if (discOverlapsOccupied(world_->truth, {next.x, next.y}, config_.robot.radius_m)) {
     // The body would touch the truth: the robot stays where it is. One contact is counted
     // (and one replan forced) per episode; the episode ends once the robot moves freely.

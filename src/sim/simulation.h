@@ -85,6 +85,8 @@ class Simulation {
   void plan(ReplanReason reason);
   void startScan(bool is_stop);
   bool pathBlocked();
+  // The motion guard on the move to 'next' (see motion_guard.h): Clear, or why to hold.
+  GuardVerdict guardHolds(const Pose2& next);
   void recordTimeline();
   void end(RunStatus status);
   double coverage() const;
@@ -129,6 +131,14 @@ class Simulation {
   bool goal_reached_event_ = false;
   bool follow_failed_event_ = false;
   bool scan_finished_event_ = false;
+  // Motion guard: holding the robot since 'hold_since_s_'; a hold on a known obstacle asks
+  // for a new path.
+  bool holding_ = false;
+  double hold_since_s_ = 0.0;
+  bool guard_blocked_event_ = false;
+  bool held_near_goal_event_ = false;
+  // After a released hold the body may go this much further into unseen space.
+  double released_left_m_ = 0.0;
 
   // Manual driving.
   double manual_forward_ = 0.0;

@@ -29,6 +29,9 @@ class FrontierStrategy final : public Strategy {
     if (e.scan_finished || e.idle) return StrategyAction::Replan;
     if (e.goal_reached)
       return policy_.stop_at_goal ? StrategyAction::StopAndScan : StrategyAction::Replan;
+    // Held just short of the goal by unseen space: a stopping strategy scans from here (its
+    // scan looks into that space anyway); the others wait for the turning scanner.
+    if (e.held_near_goal && policy_.stop_at_goal) return StrategyAction::StopAndScan;
     if (e.goal_explored && policy_.replan_when_explored) return StrategyAction::Replan;
     return StrategyAction::Continue;
   }

@@ -50,6 +50,10 @@ struct StrategyEvents {
   bool follow_failed = false;
   /// The robot has no path (after a failed plan or before the first).
   bool idle = false;
+  /// The motion guard holds the robot short of its goal, within a body diameter of it: the
+  /// rest of the way lies in space the scanner has not seen yet (the goal borders a frontier),
+  /// so this is as close as the robot gets until the scanner looks there.
+  bool held_near_goal = false;
 };
 
 /// Read-only view of the world for a strategy's decision.

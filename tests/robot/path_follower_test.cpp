@@ -305,3 +305,38 @@ TEST(PathFollower, NoPathMeansStopped) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+// A held robot (the sim's motion guard) does not move; the follower must then behave as if
+// that tick had not happened, or its virtual target would run ahead and fire a no-progress
+// fallback.
+TEST(PathFollower, UndoneStepsLeaveNoTrace) {
+  RobotConfig robot;
+  ControllerConfig controller;
+  PathFollower held(robot, controller), free(robot, controller);
+  Pose2 pose{0.0, 0.3, 0.2};
+  held.setPath(straight(4.0), pose);
+  free.setPath(straight(4.0), pose);
+  for (int k = 0; k < 300; ++k) {
+    const FollowCommand a = free.step(pose, kDt);
+    // 50 held ticks every 100: steps that are taken back.
+    if (k % 100 < 50) {
+      for (int j = 0; j < 3; ++j) {
+        held.step(pose, kDt);
+        held.undoLastStep();
+      }
+    }
+    const FollowCommand b = held.step(pose, kDt);
+    ASSERT_EQ(a.wheels.left, b.wheels.left) << k;
+    ASSERT_EQ(a.wheels.right, b.wheels.right) << k;
+    ASSERT_EQ(free.abscissa(), held.abscissa()) << k;
+    pose = integrateTwist(pose, wheelsToTwist(a.wheels, robot.half_axle_m), kDt);
+  }
+  EXPECT_EQ(free.stats().fallbacks, held.stats().fallbacks);
+  EXPECT_EQ(free.stats().drive_time_s, held.stats().drive_time_s);
+}
+
+}  // namespace
+}  // namespace exsim

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -63,10 +64,9 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
   for (const auto& s : r.trajectory)
     max_wheel = std::max({max_wheel, std::abs(s.v_left), std::abs(s.v_right)});
   EXPECT_EQ(r.status, RunStatus::Complete);
-  // A scanner that sees one direction at a time leaves obstacles unseen for up to a turn
-  // (5 s); the robot then touches them and stops (SPEC 6). Contacts are counted per episode
-  // and must stay rare: at most one per 2.5 m driven (the aim is none, see the closing notes).
-  EXPECT_LE(r.metrics.contacts, 1 + static_cast<int>(r.metrics.path_length_m / 2.5));
+  // The motion guard holds the robot before its body enters space the scanner has not seen,
+  // so it never touches what it could not know about (SPEC 6: no contacts).
+  EXPECT_EQ(r.metrics.contacts, 0);
   // Cell coverage stays below 1 by design (slivers between 1 degree beams stay unknown);
   // swept coverage counts what the sensor swept at the valid-frontier rule's scale.
   EXPECT_GE(r.metrics.swept_coverage, 0.95);
@@ -76,19 +76,32 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
   // The time in the three modes adds up to the exploration time.
   EXPECT_NEAR(r.metrics.time_stopped_s + r.metrics.time_driving_s + r.metrics.time_turning_s,
               r.metrics.exploration_time_s, 1e-6);
-  // Stopping strategies stop at every goal they reach; the others never stop after the
-  // initial scan.
-  int stops = 0, scans = 0, reached = 0;
+  // Stopping strategies stop at every goal they reach (or are held just short of by unseen
+  // space); the others never stop after the initial scan.
+  int stops = 0, scans = 0, reached = 0, holds = 0;
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     const RunEvent& e = r.events[i];
     stops += e.kind == "stop";
     scans += e.kind == "scan_start";
     if (e.kind == "goal_reached") ++reached;
-    // A stop happens only right at a goal.
+    if (e.kind == "hold") ++holds;
+    // A stop happens only right at a goal, or on a hold within a body diameter of it.
     if (e.kind == "stop") {
       ASSERT_GT(i, 0u);
-      EXPECT_EQ(r.events[i - 1].kind, "goal_reached") << "at t=" << e.t;
-      EXPECT_NEAR(r.events[i - 1].t, e.t, 2.0 / 72.0);
+      const RunEvent& before = r.events[i - 1];
+      if (before.kind == "hold") {
+        double before_goal = 1e9;
+        ASSERT_EQ(std::sscanf(before.detail.c_str(), "unknown %lf m before the goal", &before_goal),
+                  1)
+            << before.detail;
+        EXPECT_LE(before_goal, 2.0 * config.robot.radius_m + 0.01) << "at t=" << e.t;
+      } else {
+        EXPECT_EQ(before.kind, "goal_reached") << "at t=" << e.t;
+        EXPECT_NEAR(before.t, e.t, 2.0 / 72.0);
+      }
+      // The hold may have begun earlier than the stop (the robot waited, then the strategy
+      // decided), but never more than one revolution earlier.
+      EXPECT_LE(e.t - before.t, 5.0 + 1e-9);
     }
   }
   EXPECT_EQ(stops, r.metrics.stops);
@@ -97,7 +110,7 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
     EXPECT_EQ(scans, 1);
   } else {
     // A goal reached in the same tick as a blocked path or a contact is replanned instead.
-    EXPECT_LE(stops, reached);
+    EXPECT_LE(stops, reached + holds);
     EXPECT_EQ(scans, stops + 1);
   }
 }
@@ -122,6 +135,23 @@ TEST(Simulation, StopScanReplanningGoStopsAndScansAFullTurnAtGoals) {
   // Every stationary scan (the initial one and one per stop) lasts a full revolution.
   const double revolution = 359.0 / 72.0;
   EXPECT_GT(r.metrics.time_stopped_s, revolution * (r.metrics.stops + 1) - 1e-6);
+}
+
+// The guard is what keeps the body out of unseen space: without it the same run touches
+// obstacles the scanner had not seen yet.
+TEST(Simulation, MotionGuardPreventsContactsWithUnseenObstacles) {
+  SimConfig config;
+  auto w = world("office-cluttered");
+  const Pose2 start = startForSeed(*w, config, 1);
+  const RunResult guarded = runExploration(w, config, "ssrg", start);
+  EXPECT_EQ(guarded.metrics.contacts, 0);
+  EXPECT_GT(guarded.metrics.holds, 0);
+  EXPECT_GT(guarded.metrics.time_held_s, 0.0);
+  EXPECT_LE(guarded.metrics.time_held_s, guarded.metrics.time_stopped_s + 1e-9);
+  config.guard.enabled = false;
+  const RunResult blind = runExploration(w, config, "ssrg", start);
+  EXPECT_GT(blind.metrics.contacts, 0);
+  EXPECT_EQ(blind.metrics.holds, 0);
 }
 
 TEST(Simulation, SameSeedSameResult) {

@@ -1,0 +1,98 @@
+#include "sim/motion_guard.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot/contact.h"
+
+namespace exsim {
+
+void describeParameters(MotionGuardConfig& config, ParameterList& out) {
+  out.push_back({"guard.enabled", &config.enabled,
+                 "Hold the robot rather than let its body enter space the scanner has not seen"});
+  out.push_back({"guard.sliver_cells", &config.sliver_cells,
+                 "Unknown cells with known free cells this close on both sides (along x, y or a "
+                 "diagonal) are slivers between beams, which the body may cover [cells]",
+                 0.0, 8.0});
+  out.push_back({"guard.release_after_s", &config.release_after_s,
+                 "Release a hold on unknown space after this long; 0 = 1.25 scanner revolutions "
+                 "[s]",
+                 0.0, 1e4});
+}
+
+const char* guardVerdictName(GuardVerdict verdict) {
+  switch (verdict) {
+    case GuardVerdict::Clear:
+      return "clear";
+    case GuardVerdict::Unknown:
+      return "unknown";
+    case GuardVerdict::Obstacle:
+      return "obstacle";
+  }
+  return "unknown";
+}
+
+bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells) {
+  const GridGeometry& g = map.geometry();
+  auto freeAt = [&](int cx, int cy) {
+    return cx >= 0 && cy >= 0 && cx < g.width && cy < g.height &&
+           map.state(g.index({cx, cy})) == CellState::Free;
+  };
+  // An unknown cell touching a known obstacle is more likely the obstacle's unseen surface
+  // (a wall seen at a grazing angle) than a gap between beams.
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int cx = x + dx, cy = y + dy;
+      if (cx >= 0 && cy >= 0 && cx < g.width && cy < g.height &&
+          map.state(g.index({cx, cy})) == CellState::Occupied)
+        return false;
+    }
+  }
+  static constexpr int kAxes[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  for (const auto& a : kAxes) {
+    bool plus = false, minus = false;
+    for (int k = 1; k <= sliver_cells && !(plus && minus); ++k) {
+      plus = plus || freeAt(x + k * a[0], y + k * a[1]);
+      minus = minus || freeAt(x - k * a[0], y - k * a[1]);
+    }
+    if (plus && minus) return true;
+  }
+  return false;
+}
+
+GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double radius_m,
+                         int sliver_cells) {
+  const GridGeometry& g = map.geometry();
+  if (!(radius_m > 0.0)) return GuardVerdict::Clear;
+  const double res = g.resolution;
+  const int row_lo = static_cast<int>(std::floor((to.y - radius_m - g.origin_y) / res)) - 1;
+  const int row_hi = static_cast<int>(std::floor((to.y + radius_m - g.origin_y) / res)) + 1;
+  GuardVerdict verdict = GuardVerdict::Clear;
+  for (int y = row_lo; y <= row_hi; ++y) {
+    const CellRun next = discRowOverlap(g, to, radius_m, y);
+    if (next.empty()) continue;
+    const CellRun now = discRowOverlap(g, from, radius_m, y);
+    // Newly covered cells of this row: 'next' minus 'now', at most two runs.
+    CellRun parts[2] = {next, {}};
+    if (!now.empty() && now.hi >= next.lo && now.lo <= next.hi) {
+      parts[0] = {next.lo, now.lo - 1};
+      parts[1] = {now.hi + 1, next.hi};
+    }
+    for (const CellRun& part : parts) {
+      if (part.empty()) continue;
+      if (y < 0 || y >= g.height || part.lo < 0 || part.hi >= g.width)
+        return GuardVerdict::Obstacle;
+      for (int x = part.lo; x <= part.hi; ++x) {
+        const CellState s = map.state(g.index({x, y}));
+        if (s == CellState::Occupied) return GuardVerdict::Obstacle;
+        if (s == CellState::Unknown && verdict == GuardVerdict::Clear &&
+            !isSliver(map, x, y, sliver_cells)) {
+          verdict = GuardVerdict::Unknown;
+        }
+      }
+    }
+  }
+  return verdict;
+}
+
+}  // namespace exsim

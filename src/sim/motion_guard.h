@@ -1,0 +1,64 @@
+#pragma once
+
+#include "grid/cell.h"
+#include "grid/parameter.h"
+#include "mapping/knowledge_map.h"
+
+namespace exsim {
+
+// The motion guard: a safety layer between the controller and the wheels (like a collision
+// monitor on a real robot). One beam at a time leaves the space around a moving robot
+// unseen for up to a revolution, so a body allowed into unknown space meets obstacles the
+// scanner had no chance to see. The guard holds the robot whenever a motion would make its
+// body cover a cell that is known occupied, or unknown and not a sliver, until the scanner
+// has looked there. Only the cells the body newly covers count, so a robot whose body
+// already overlaps unknown space (at the start, after a turn) can still move out of it.
+//
+// A sliver is an unknown cell with known free cells close on both sides along one of the
+// four grid axes (x, y, the two diagonals), the gap between two neighbouring beams, that
+// touches no known occupied cell (such a cell is more likely an obstacle's unseen surface).
+// Only an obstacle feature as thin as the gap fits in it. With 1 degree beams at 1 cm, gaps
+// are 1 cell wide 0.6 m from where a beam left and 2 cells at 1.1 m.
+
+/// Settings of the motion guard ("guard.*").
+struct MotionGuardConfig {
+  /// Hold the robot rather than let its body enter unseen space.
+  bool enabled = true;
+  /// How close (in cells) the known free cells on both sides of an unknown cell must be for
+  /// it to count as a sliver: gaps up to this wide pass whole (0: no unknown cell passes).
+  /// Wider tolerances let obstacle corners poking into wider gaps touch the body.
+  /// [Limit: 0..8] [Units: cells]
+  int sliver_cells = 2;
+  /// A hold on unknown space that lasts this long is released (the scanner cannot see the
+  /// cells, e.g. behind a narrow field of view); 0 = 1.25 scanner revolutions. [Limit: >= 0]
+  /// [Units: s]
+  double release_after_s = 0.0;
+};
+
+/// Adds "guard.*" parameters for 'config' to 'out'.
+void describeParameters(MotionGuardConfig& config, ParameterList& out);
+
+/// What a motion would run into.
+enum class GuardVerdict {
+  /// The body newly covers only known free cells and slivers.
+  Clear,
+  /// It would newly cover an unknown cell that is not a sliver.
+  Unknown,
+  /// It would newly cover a known occupied cell or leave the grid.
+  Obstacle,
+};
+
+/// "clear", "unknown", "obstacle".
+const char* guardVerdictName(GuardVerdict verdict);
+
+/// True if the unknown cell (x, y) is a sliver: no known occupied 8-neighbour, and along some
+/// grid axis a known free cell within 'sliver_cells' on both sides.
+bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells);
+
+/// The guard's test for moving the body (a disc of 'radius_m', cells overlapping it by the
+/// contact test's rule) from 'from' to 'to': the worst cell among those that overlap the disc
+/// at 'to' but not at 'from'. Obstacle beats Unknown.
+GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double radius_m,
+                         int sliver_cells);
+
+}  // namespace exsim
