@@ -54,6 +54,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   states_ = Grid<CellState>(geometry, CellState::Unknown);
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign(n, 0);
+  passage_.assign(n, 0);
   rule_failed_.assign((n + 63) / 64, 0);
 
   const double rc = config.robot_radius_m / geometry.resolution;
@@ -87,10 +88,52 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     block_row_of_y_.resize(geometry.height);
     for (int y = 0; y < geometry.height; ++y)
       block_row_of_y_[y] = static_cast<std::uint32_t>(y / block_);
+    // A block cut by the border is never full, so its cells are thin candidates from the start.
+    const std::uint32_t full = static_cast<std::uint32_t>(block_) * block_;
+    for (int by = 0; by < blocks_y_; ++by) {
+      for (int bx = 0; bx < blocks_x_; ++bx) {
+        if (block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx] != full)
+          openBlock(static_cast<std::uint32_t>(bx), static_cast<std::uint32_t>(by));
+      }
+    }
   }
 }
 
+void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
+  const int x0 = static_cast<int>(bx) * block_, y0 = static_cast<int>(by) * block_;
+  const int x1 = std::min(geometry_.width, x0 + block_),
+            y1 = std::min(geometry_.height, y0 + block_);
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+      if (states_[i] == CellState::Unknown && near_obstacles_[i] == 0)
+        passage_[i] = static_cast<std::uint8_t>((passage_[i] & kPassFrontier) | kPassThinCandidate);
+    }
+  }
+}
+
+inline void KnowledgeMap::countKnownInBlock(int x, int y) {
+  const std::uint32_t bx = block_of_x_[x], by = block_row_of_y_[y];
+  std::uint32_t& unknown = block_unknown_[by * blocks_x_ + bx];
+  if (unknown-- == static_cast<std::uint32_t>(block_) * block_) openBlock(bx, by);
+}
+
+std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
+  // The rule-failed bit is a cache of isValidFrontier, kept as is.
+  std::uint8_t p = static_cast<std::uint8_t>((isFrontier(index) ? kPassFrontier : 0) |
+                                             (passage_[index] & kPassRuleFailed));
+  if (recomputeTraversable(index)) return static_cast<std::uint8_t>(p | kPassTraversable);
+  if (states_[index] != CellState::Unknown || block_ == 0 || !recomputeNoObstacleNear(index))
+    return p;
+  const Cell c = geometry_.cellAt(index);
+  const int b = block_;
+  const bool swept = recountUnknownInBlock(c.x / b, c.y / b) < b * b;
+  return static_cast<std::uint8_t>(swept ? p | kPassThinCandidate : p);
+}
+
 void KnowledgeMap::addFrontier(std::uint32_t i) {
+  passage_[i] |= kPassFrontier;
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
 }
@@ -103,12 +146,16 @@ void KnowledgeMap::removeFrontier(std::uint32_t i) {
   frontier_pos_[last] = p;
   frontier_.pop_back();
   frontier_pos_[i] = kNoPos;
+  passage_[i] &= static_cast<std::uint8_t>(~kPassFrontier);
 }
 
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   states_[i] = CellState::Free;
   ++free_count_;
-  if (block_ > 0) --block_unknown_[block_row_of_y_[y] * blocks_x_ + block_of_x_[x]];
+  // Free cells are never frontier cells (fixFrontierAround removes it from the set next).
+  passage_[i] = near_obstacles_[i] == 0 ? kPassTraversable : 0;
+  if (frontier_pos_[i] != kNoPos) passage_[i] |= kPassFrontier;
+  if (block_ > 0) countKnownInBlock(x, y);
 }
 
 inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
@@ -164,7 +211,8 @@ inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
   states_[i] = CellState::Occupied;
   ++occupied_count_;
   if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
-  if (block_ > 0) --block_unknown_[block_row_of_y_[y] * blocks_x_ + block_of_x_[x]];
+  passage_[i] = 0;
+  if (block_ > 0) countKnownInBlock(x, y);
   stampObstacle(x, y);
 }
 
@@ -198,9 +246,13 @@ void KnowledgeMap::stampObstacle(int x, int y) {
         }
       }
     }
+    std::uint8_t* prow =
+        passage_.data() + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
     for (int xx = x0; xx <= x1; ++xx) {
       const std::uint16_t v = row[xx];
       row[xx] = static_cast<std::uint16_t>(v == 0xFFFF ? v : v + 1);
+      // An obstacle within the radius: neither traversable nor thin any more.
+      prow[xx] &= kPassFrontier | kPassRuleFailed;
     }
   }
   if (blocked) ++blocked_version_;
@@ -386,7 +438,10 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
     const Cell c = geometry_.cellAt(index);
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
-  if (!ok) word |= bit;
+  if (!ok) {
+    word |= bit;
+    passage_[index] |= kPassRuleFailed;
+  }
   return ok;
 }
 
@@ -456,7 +511,10 @@ std::vector<std::uint32_t> KnowledgeMap::recomputeFrontiers() const {
 }
 
 bool KnowledgeMap::recomputeTraversable(std::size_t index) const {
-  if (states_[index] != CellState::Free) return false;
+  return states_[index] == CellState::Free && recomputeNoObstacleNear(index);
+}
+
+bool KnowledgeMap::recomputeNoObstacleNear(std::size_t index) const {
   const Cell c = geometry_.cellAt(index);
   const int r = isqrtFloor(radius2_cells_);
   for (int dy = -r; dy <= r; ++dy) {

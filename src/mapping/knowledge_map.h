@@ -86,6 +86,20 @@ class KnowledgeMap {
   bool isTraversable(std::size_t index) const {
     return states_[index] == CellState::Free && near_obstacles_[index] == 0;
   }
+  /// The planner's view of a cell, kept up to date with every change (one byte per cell, so
+  /// the closest-frontier search reads one byte per neighbour): kPassTraversable for
+  /// isTraversable cells, kPassThinCandidate for unknown cells with no known obstacle within
+  /// the radius whose block is not fully unknown (thin unknown unless a valid frontier), else
+  /// 0; kPassFrontier is or-ed in for frontier cells.
+  std::uint8_t passage(std::size_t index) const { return passage_[index]; }
+  static constexpr std::uint8_t kPassTraversable = 1;
+  static constexpr std::uint8_t kPassThinCandidate = 2;
+  static constexpr std::uint8_t kPassKindMask = 3;
+  static constexpr std::uint8_t kPassFrontier = 4;
+  /// The valid-frontier rule has failed for this frontier cell (it never passes again).
+  static constexpr std::uint8_t kPassRuleFailed = 8;
+  /// passage() computed from scratch (for tests and validation builds).
+  std::uint8_t recomputePassage(std::size_t index) const;
   /// Number of known occupied cells within the robot radius of 'index' (saturates at 65535).
   int obstaclesWithinRadius(std::size_t index) const { return near_obstacles_[index]; }
   /// Robot disc in cells: cell (x+dx, y+dy) is within the radius iff dx*dx + dy*dy <= this,
@@ -153,6 +167,12 @@ class KnowledgeMap {
   std::vector<std::uint32_t> frontier_;
   // Known occupied cells within the robot disc of each cell (saturating).
   std::vector<std::uint16_t> near_obstacles_;
+  // See passage(); isValidFrontier() records failures in it.
+  mutable std::vector<std::uint8_t> passage_;
+  // A block has just stopped being fully unknown: its unknown cells become thin candidates.
+  void openBlock(std::uint32_t bx, std::uint32_t by);
+  void countKnownInBlock(int x, int y);
+  bool recomputeNoObstacleNear(std::size_t index) const;
   std::vector<Span> disc_;
   int radius2_cells_ = 0;
   // Unknown-cell counts per block_ x block_ block, row-major, and cell -> block lookups.

@@ -27,9 +27,8 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
                                                              : 2.0 * map.config().robot_radius_m;
   const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
-  ThinUnknownMemo memo(map);
-  return closestGoal(KnowledgeMapView{&map, config.cross_thin_unknown, &memo}, robot_cell,
-                     radius_cells, res, ws);
+  return closestGoal(KnowledgeMapView{&map, config.cross_thin_unknown}, robot_cell, radius_cells,
+                     res, ws);
 }
 
 namespace {
@@ -53,30 +52,6 @@ bool isThinUnknown(const KnowledgeMap& map, std::size_t index) {
   const Cell c = map.geometry().cellAt(index);
   // A valid frontier is a goal, never a cell to walk through.
   return ownBlockNotFullyUnknown(map, c.x / b, c.y / b) && !map.isValidFrontier(index);
-}
-
-ThinUnknownMemo::ThinUnknownMemo(const KnowledgeMap& map) {
-  const int b = map.blockSideCells();
-  enabled_ = b > 0 && map.unknownSquareSideCells() > 0;
-  if (!enabled_) return;
-  block_of_x_.resize(static_cast<std::size_t>(map.geometry().width));
-  block_of_y_.resize(static_cast<std::size_t>(map.geometry().height));
-  for (std::size_t x = 0; x < block_of_x_.size(); ++x)
-    block_of_x_[x] = static_cast<std::uint32_t>(x / b);
-  for (std::size_t y = 0; y < block_of_y_.size(); ++y)
-    block_of_y_[y] = static_cast<std::uint32_t>(y / b);
-  blocks_x_ = static_cast<std::size_t>(map.blocksX());
-  state_.assign(blocks_x_ * static_cast<std::size_t>(map.blocksY()), 0);
-}
-
-bool ThinUnknownMemo::thin(const KnowledgeMap& map, int x, int y) {
-  if (!enabled_) return false;
-  const std::uint32_t bx = block_of_x_[static_cast<std::size_t>(x)],
-                      by = block_of_y_[static_cast<std::size_t>(y)];
-  // The map does not change during a search, so a block's answer is computed once.
-  std::uint8_t& s = state_[by * blocks_x_ + bx];
-  if (s == 0) s = ownBlockNotFullyUnknown(map, static_cast<int>(bx), static_cast<int>(by)) ? 1 : 2;
-  return s == 1;
 }
 
 void describeParameters(FrontierSearchConfig& config, ParameterList& out) {

@@ -136,45 +136,35 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
 bool isThinUnknown(const KnowledgeMap& map, std::size_t index);
 
 /// The planner's C-space: KnowledgeMap::isTraversable, or, if cross_thin_unknown, a thin
-/// unknown cell with no known occupied cell within the robot radius.
+/// unknown cell with no known occupied cell within the robot radius. Reads the map's
+/// passage() byte; a valid-frontier check only for thin candidates on the frontier.
 inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
                                bool cross_thin_unknown) {
-  if (map.isTraversable(index)) return true;
-  return cross_thin_unknown && map.state(index) == CellState::Unknown &&
-         map.obstaclesWithinRadius(index) == 0 && isThinUnknown(map, index);
+  const std::uint8_t p = map.passage(index);
+  const std::uint8_t kind = p & KnowledgeMap::kPassKindMask;
+  if (kind == KnowledgeMap::kPassTraversable) return true;
+  if (kind != KnowledgeMap::kPassThinCandidate || !cross_thin_unknown) return false;
+  // A valid frontier is a goal, never a cell to walk through.
+  return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
+             KnowledgeMap::kPassFrontier ||
+         !map.isValidFrontier(index);
 }
-
-/// Per-search memo of isThinUnknown by block, with cell -> block lookups (no divisions in the
-/// search loop). Valid while the map does not change.
-struct ThinUnknownMemo {
-  explicit ThinUnknownMemo(const KnowledgeMap& map);
-  /// The per-block part of isThinUnknown for an unknown cell (x, y): its block is not fully
-  /// unknown (the caller still excludes valid frontiers).
-  bool thin(const KnowledgeMap& map, int x, int y);
-
- private:
-  std::vector<std::uint32_t> block_of_x_, block_of_y_;
-  std::vector<std::uint8_t> state_;  // per block: 0 not yet known, 1 thin, 2 not thin
-  std::size_t blocks_x_ = 0;
-  bool enabled_ = false;
-};
 
 /// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
   const KnowledgeMap* map = nullptr;
   bool cross_thin_unknown = true;
-  /// Optional memo (only used with cross_thin_unknown).
-  ThinUnknownMemo* memo = nullptr;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
-  bool traversable(std::size_t i, int x, int y) const {
-    if (map->isTraversable(i)) return true;
-    if (!cross_thin_unknown || map->state(i) != CellState::Unknown ||
-        map->obstaclesWithinRadius(i) != 0)
-      return false;
-    return memo ? memo->thin(*map, x, y) && !map->isValidFrontier(i) : isThinUnknown(*map, i);
+  bool traversable(std::size_t i, int /*x*/, int /*y*/) const {
+    return plannerTraversable(*map, i, cross_thin_unknown);
   }
-  bool goal(std::size_t i) const { return map->isValidFrontier(i); }
+  bool goal(std::size_t i) const {
+    const std::uint8_t p = map->passage(i);
+    return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
+               KnowledgeMap::kPassFrontier &&
+           map->isValidFrontier(i);
+  }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);
   }

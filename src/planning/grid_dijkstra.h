@@ -59,6 +59,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
                                     stride + 1, stride - 1, -stride - 1, -stride + 1};
   // Hot state in locals: stores into the distance array may alias members of 'ws'.
   std::uint32_t* const dist = ws.distances();
+  const double inv_w = 1.0 / static_cast<double>(w);
   std::size_t settled = 0, pending = 1;  // pending: entries incl. stale ones
   int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
   int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
@@ -73,9 +74,35 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     ws.setReached(settled + out.queued);
     return out;
   };
+  // Distances are sums of 2378s and 3363s, so most buckets between two distances are empty.
+  // One bit per non-empty bucket, and one summary bit per 64-bucket word, find the next
+  // distance with two bit scans instead of a step through every empty bucket.
+  constexpr std::size_t K = DijkstraWorkspace::kBucketCount;
+  constexpr std::size_t kWords = (K + 63) / 64;
+  static_assert(kWords <= 64, "the summary word holds one bit per bucket word");
+  std::uint64_t nonempty[kWords] = {};
+  std::uint64_t summary = 0;
+  auto markBucket = [&](std::size_t k) {
+    nonempty[k >> 6] |= std::uint64_t{1} << (k & 63);
+    summary |= std::uint64_t{1} << (k >> 6);
+  };
+  auto clearBucket = [&](std::size_t k) {
+    nonempty[k >> 6] &= ~(std::uint64_t{1} << (k & 63));
+    if (nonempty[k >> 6] == 0) summary &= ~(std::uint64_t{1} << (k >> 6));
+  };
+  // The first non-empty bucket cyclically after 'k' (which is empty); live entries span less
+  // than K distances, so cyclic order is distance order.
+  auto nextBucket = [&](std::size_t k) {
+    const std::size_t wk = k >> 6;
+    const std::uint64_t here = nonempty[wk] & (~std::uint64_t{0} << (k & 63));
+    if (here) return (wk << 6) + static_cast<std::size_t>(__builtin_ctzll(here));
+    const std::uint64_t later = wk + 1 < 64 ? summary & (~std::uint64_t{0} << (wk + 1)) : 0;
+    const std::size_t wn = static_cast<std::size_t>(__builtin_ctzll(later ? later : summary));
+    return (wn << 6) + static_cast<std::size_t>(__builtin_ctzll(nonempty[wn]));
+  };
+  markBucket(0);
   std::size_t b = 0;  // bucket of distance 'cur'
-  for (std::uint64_t cur = 0; pending > 0;
-       ++cur, b = b + 1 == DijkstraWorkspace::kBucketCount ? 0 : b + 1) {
+  for (std::uint64_t cur = 0; pending > 0;) {
     std::vector<std::uint32_t>& bucket = ws.bucket(b);
     while (!bucket.empty()) {
       const std::uint32_t c = bucket.back();
@@ -85,8 +112,12 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       if (dist[c] != cur) continue;
       ++settled;
 
-      const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
-      const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      // c / w by a multiplication (exact after the correction): no division per cell.
+      int y = static_cast<int>(static_cast<double>(c) * inv_w);
+      if (static_cast<std::int64_t>(y) * w > static_cast<std::int64_t>(c)) --y;
+      if (static_cast<std::int64_t>(y + 1) * w <= static_cast<std::int64_t>(c)) ++y;
+      const int x =
+          static_cast<int>(c - static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(w));
       x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
@@ -127,10 +158,17 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           continue;
         }
         dist[n] = static_cast<std::uint32_t>(nd);
-        ws.bucket(nd % DijkstraWorkspace::kBucketCount).push_back(n);
+        const std::size_t nb = static_cast<std::size_t>(nd % K);
+        ws.bucket(nb).push_back(n);
+        markBucket(nb);
         ++pending;
       }
     }
+    clearBucket(b);
+    if (pending == 0) break;
+    const std::size_t nb = nextBucket(b);
+    cur += (nb + K - b) % K;
+    b = nb;
   }
   return finish(0);
 }

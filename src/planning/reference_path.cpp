@@ -22,7 +22,9 @@ PathSample segmentAt(const PathSegment& seg, double t) {
   return out;
 }
 
-PathSample segmentEnd(const PathSegment& seg) { return segmentAt(seg, seg.length); }
+PathSample segmentEnd(const PathSegment& seg) {
+  return segmentAt(seg, seg.length);
+}
 
 void ReferencePath::append(const PathSegment& segment) {
   cumulative_.push_back(total_length_);
@@ -49,12 +51,17 @@ PathSample ReferencePath::sample(double s) const {
   if (segments_.empty()) return {};
   s = std::clamp(s, 0.0, total_length_);
   const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-  const std::size_t i = it == cumulative_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+  const std::size_t i =
+      it == cumulative_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_.begin()) - 1;
   return segmentAt(segments_[i], std::min(s - cumulative_[i], segments_[i].length));
 }
 
-Vec2 ReferencePath::front() const { return empty() ? Vec2{} : segments_.front().start; }
-Vec2 ReferencePath::back() const { return empty() ? Vec2{} : segmentEnd(segments_.back()).position; }
+Vec2 ReferencePath::front() const {
+  return empty() ? Vec2{} : segments_.front().start;
+}
+Vec2 ReferencePath::back() const {
+  return empty() ? Vec2{} : segmentEnd(segments_.back()).position;
+}
 
 double ReferencePath::maxCurvature() const {
   double m = 0.0;
@@ -74,7 +81,8 @@ double ReferencePath::project(Vec2 p) const {
     } else {
       // Closest point on the circle, then clamped to the arc's angular extent.
       const double r = 1.0 / seg.curvature;
-      const Vec2 center{seg.start.x - r * std::sin(seg.start_heading), seg.start.y + r * std::cos(seg.start_heading)};
+      const Vec2 center{seg.start.x - r * std::sin(seg.start_heading),
+                        seg.start.y + r * std::cos(seg.start_heading)};
       const double a0 = std::atan2(seg.start.y - center.y, seg.start.x - center.x);
       const double ap = std::atan2(p.y - center.y, p.x - center.x);
       double da = std::remainder(ap - a0, 2.0 * M_PI);
@@ -83,7 +91,9 @@ double ReferencePath::project(Vec2 p) const {
       t = std::clamp(std::abs(da) * std::abs(r), 0.0, seg.length);
       // The far side of the circle may be closer to the start than the clamped end.
       const PathSample a = segmentAt(seg, t), b = segmentAt(seg, 0.0);
-      if (std::hypot(b.position.x - p.x, b.position.y - p.y) < std::hypot(a.position.x - p.x, a.position.y - p.y)) t = 0.0;
+      if (std::hypot(b.position.x - p.x, b.position.y - p.y) <
+          std::hypot(a.position.x - p.x, a.position.y - p.y))
+        t = 0.0;
     }
     const PathSample q = segmentAt(seg, t);
     const double d = std::hypot(q.position.x - p.x, q.position.y - p.y);

@@ -97,6 +97,7 @@ void expectConsistent(const KnowledgeMap& m) {
     ASSERT_EQ(m.isFrontier(i),
               std::binary_search(inc.begin(), inc.end(), static_cast<std::uint32_t>(i)));
     ASSERT_EQ(m.isTraversable(i), m.recomputeTraversable(i)) << "cell " << i;
+    ASSERT_EQ(int{m.passage(i)}, int{m.recomputePassage(i)}) << "cell " << i;
   }
   for (int by = 0; by < m.blocksY(); ++by)
     for (int bx = 0; bx < m.blocksX(); ++bx)
