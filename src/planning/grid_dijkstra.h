@@ -60,7 +60,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   // Hot state in locals: stores into the distance array may alias members of 'ws'.
   std::uint32_t* const dist = ws.distances();
   const double inv_w = 1.0 / static_cast<double>(w);
-  std::size_t settled = 0, pending = 1;  // pending: entries incl. stale ones
+  std::size_t settled = 0;
   int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
   int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
   dist[start] = 0;
@@ -102,12 +102,20 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   };
   markBucket(0);
   std::size_t b = 0;  // bucket of distance 'cur'
-  for (std::uint64_t cur = 0; pending > 0;) {
+  for (std::uint64_t cur = 0;;) {
     std::vector<std::uint32_t>& bucket = ws.bucket(b);
+    // Every neighbour of a cell popped at 'cur' goes to one of two buckets: cur + O or cur + D.
+    const std::size_t b_orth = b + kOrthogonalStepCost >= K ? b + kOrthogonalStepCost - K
+                                                            : b + kOrthogonalStepCost;
+    const std::size_t b_diag =
+        b + kDiagonalStepCost >= K ? b + kDiagonalStepCost - K : b + kDiagonalStepCost;
+    std::vector<std::uint32_t>& q_orth = ws.bucket(b_orth);
+    std::vector<std::uint32_t>& q_diag = ws.bucket(b_diag);
+    const std::uint64_t d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
+    const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
     while (!bucket.empty()) {
       const std::uint32_t c = bucket.back();
       bucket.pop_back();
-      --pending;
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
       ++settled;
@@ -145,27 +153,36 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           return finish(cur);
         }
       }
-      for (int k = 0; k < 8; ++k) {
+      // Settled neighbours have dist <= cur < the new distance, so the test skips them too.
+      for (int k = 0; k < 4; ++k) {
         if (!trav[k]) continue;
-        if (k >= 4 && !(trav[kDiagonalComponents[k - 4][0]] && trav[kDiagonalComponents[k - 4][1]]))
-          continue;
         const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-        // Settled neighbours have dist <= cur < nd, so this test also skips them.
-        const std::uint64_t nd = cur + (k < 4 ? kOrthogonalStepCost : kDiagonalStepCost);
-        if (nd >= dist[n]) continue;
-        if (nd > kMaxScaledDistance) {
+        if (d_orth >= dist[n]) continue;
+        if (!orth_fits) {
           out.distance_overflow = true;
           continue;
         }
-        dist[n] = static_cast<std::uint32_t>(nd);
-        const std::size_t nb = static_cast<std::size_t>(nd % K);
-        ws.bucket(nb).push_back(n);
-        markBucket(nb);
-        ++pending;
+        dist[n] = static_cast<std::uint32_t>(d_orth);
+        q_orth.push_back(n);
+      }
+      for (int k = 4; k < 8; ++k) {
+        if (!(trav[k] && trav[kDiagonalComponents[k - 4][0]] &&
+              trav[kDiagonalComponents[k - 4][1]]))
+          continue;
+        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+        if (d_diag >= dist[n]) continue;
+        if (!diag_fits) {
+          out.distance_overflow = true;
+          continue;
+        }
+        dist[n] = static_cast<std::uint32_t>(d_diag);
+        q_diag.push_back(n);
       }
     }
     clearBucket(b);
-    if (pending == 0) break;
+    if (!q_orth.empty()) markBucket(b_orth);
+    if (!q_diag.empty()) markBucket(b_diag);
+    if (summary == 0) break;
     const std::size_t nb = nextBucket(b);
     cur += (nb + K - b) % K;
     b = nb;
