@@ -119,7 +119,11 @@ void Simulation::startScan(bool is_stop) {
   path_ = ReferencePath();
   if (is_stop) {
     ++metrics_.stops;
-    events_.push_back({time_s_, "stop", fmt("x=%.3f y=%.3f", pose_.x, pose_.y)});
+    // Why the robot stops: at its goal, or held by the motion guard just short of it.
+    std::string detail = fmt("x=%.3f y=%.3f", pose_.x, pose_.y);
+    if (held_near_goal_event_ && !goal_reached_event_)
+      detail += fmt(" held %.2f m before the goal", held_before_goal_m_);
+    events_.push_back({time_s_, "stop", detail});
   }
   events_.push_back({time_s_, "scan_start", is_stop ? "at goal" : "initial"});
 }
@@ -253,7 +257,7 @@ GuardVerdict Simulation::guardHolds(const Pose2& next) {
   GuardVerdict verdict = GuardVerdict::Clear;
   if (config_.guard.enabled && !strategy_->manual() && translates) {
     verdict = checkMotion(knowledge_, {pose_.x, pose_.y}, {next.x, next.y}, config_.robot.radius_m,
-                          config_.guard.sliver_cells);
+                          sliverCells(config_.guard, knowledge_.geometry().resolution));
     if (released_left_m_ > 0.0) {
       released_left_m_ -= std::hypot(next.x - pose_.x, next.y - pose_.y);
       if (verdict == GuardVerdict::Unknown) verdict = GuardVerdict::Clear;
@@ -287,8 +291,10 @@ GuardVerdict Simulation::guardHolds(const Pose2& next) {
   metrics_.time_held_s += dt_;
   if (verdict == GuardVerdict::Obstacle) guard_blocked_event_ = true;
   if (verdict == GuardVerdict::Unknown && has_goal_ &&
-      path_.length() - follower_.abscissa() <= 2.0 * config_.robot.radius_m)
+      path_.length() - follower_.abscissa() <= 2.0 * config_.robot.radius_m) {
     held_near_goal_event_ = true;
+    held_before_goal_m_ = std::max(0.0, path_.length() - follower_.abscissa());
+  }
   return verdict;
 }
 

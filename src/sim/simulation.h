@@ -137,6 +137,7 @@ class Simulation {
   double hold_since_s_ = 0.0;
   bool guard_blocked_event_ = false;
   bool held_near_goal_event_ = false;
+  double held_before_goal_m_ = 0.0;
   // After a released hold the body may go this much further into unseen space.
   double released_left_m_ = 0.0;
 

@@ -122,3 +122,19 @@ TEST(MotionGuard, MatchesABruteForceOverlapTest) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+TEST(MotionGuard, GapToleranceIsAtLeastOneCellUnlessOff) {
+  MotionGuardConfig c;
+  c.max_gap_m = 0.02;
+  EXPECT_EQ(sliverCells(c, 0.01), 2);
+  EXPECT_EQ(sliverCells(c, 0.04), 1);
+  EXPECT_EQ(sliverCells(c, 0.05), 1);
+  c.max_gap_m = 0.0;
+  EXPECT_EQ(sliverCells(c, 0.01), 0);
+}
+
+}  // namespace
+}  // namespace exsim

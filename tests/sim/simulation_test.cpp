@@ -78,30 +78,27 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
               r.metrics.exploration_time_s, 1e-6);
   // Stopping strategies stop at every goal they reach (or are held just short of by unseen
   // space); the others never stop after the initial scan.
-  int stops = 0, scans = 0, reached = 0, holds = 0;
+  int stops = 0, scans = 0, reached = 0, held_stops = 0;
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     const RunEvent& e = r.events[i];
     stops += e.kind == "stop";
     scans += e.kind == "scan_start";
     if (e.kind == "goal_reached") ++reached;
-    if (e.kind == "hold") ++holds;
     // A stop happens only right at a goal, or on a hold within a body diameter of it.
     if (e.kind == "stop") {
       ASSERT_GT(i, 0u);
-      const RunEvent& before = r.events[i - 1];
-      if (before.kind == "hold") {
+      const std::size_t held_at = e.detail.find(" held ");
+      if (held_at != std::string::npos) {
         double before_goal = 1e9;
-        ASSERT_EQ(std::sscanf(before.detail.c_str(), "unknown %lf m before the goal", &before_goal),
-                  1)
-            << before.detail;
-        EXPECT_LE(before_goal, 2.0 * config.robot.radius_m + 0.01) << "at t=" << e.t;
+        ASSERT_EQ(
+            std::sscanf(e.detail.c_str() + held_at, " held %lf m before the goal", &before_goal), 1)
+            << e.detail;
+        EXPECT_LE(before_goal, 2.0 * config.robot.radius_m + 1e-9) << "at t=" << e.t;
+        ++held_stops;
       } else {
-        EXPECT_EQ(before.kind, "goal_reached") << "at t=" << e.t;
-        EXPECT_NEAR(before.t, e.t, 2.0 / 72.0);
+        EXPECT_EQ(r.events[i - 1].kind, "goal_reached") << "at t=" << e.t;
+        EXPECT_NEAR(r.events[i - 1].t, e.t, 2.0 / 72.0);
       }
-      // The hold may have begun earlier than the stop (the robot waited, then the strategy
-      // decided), but never more than one revolution earlier.
-      EXPECT_LE(e.t - before.t, 5.0 + 1e-9);
     }
   }
   EXPECT_EQ(stops, r.metrics.stops);
@@ -110,7 +107,7 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
     EXPECT_EQ(scans, 1);
   } else {
     // A goal reached in the same tick as a blocked path or a contact is replanned instead.
-    EXPECT_LE(stops, reached + holds);
+    EXPECT_LE(stops - held_stops, reached);
     EXPECT_EQ(scans, stops + 1);
   }
 }
