@@ -11,8 +11,8 @@ void describeParameters(MotionGuardConfig& config, ParameterList& out) {
   out.push_back({"guard.enabled", &config.enabled,
                  "Hold the robot rather than let its body enter space the scanner has not seen"});
   out.push_back({"guard.max_gap_m", &config.max_gap_m,
-                 "Widest gap between beams the body may cover, at least one cell; 0 = none [m]",
-                 0.0, 0.2});
+                 "Widest gap between beams the body may cover, in whole cells; 0 = none [m]", 0.0,
+                 0.2});
   out.push_back({"guard.release_after_s", &config.release_after_s,
                  "Release a hold on unknown space after this long; 0 = 1.25 scanner revolutions "
                  "[s]",
@@ -21,7 +21,7 @@ void describeParameters(MotionGuardConfig& config, ParameterList& out) {
 
 int sliverCells(const MotionGuardConfig& config, double resolution_m) {
   if (!(config.max_gap_m > 0.0)) return 0;
-  return std::max(1, static_cast<int>(std::floor(config.max_gap_m / resolution_m + 1e-9)));
+  return static_cast<int>(std::floor(config.max_gap_m / resolution_m + 1e-9));
 }
 
 const char* guardVerdictName(GuardVerdict verdict) {

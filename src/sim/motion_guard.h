@@ -25,9 +25,10 @@ struct MotionGuardConfig {
   /// Hold the robot rather than let its body enter unseen space.
   bool enabled = true;
   /// Widest gap between beams that counts as seen: an unknown cell is a sliver if known free
-  /// cells lie within this distance on both sides (at least one cell whatever the resolution;
-  /// 0: no unknown cell passes). Wider tolerances let obstacle corners poking into wider gaps
-  /// touch the body (at 1 cm, 3 cm already does in cluttered rooms). [Limit: 0..0.2] [Units: m]
+  /// cells lie within this distance, in whole cells, on both sides (so none when a cell is
+  /// wider: at 5 cm a one-cell gap can hide a pole). Wider tolerances let obstacle corners
+  /// poking into wider gaps touch the body (at 1 cm, 3 cm already does in cluttered rooms).
+  /// [Limit: 0..0.2] [Units: m]
   double max_gap_m = 0.02;
   /// A hold on unknown space that lasts this long is released (the scanner cannot see the
   /// cells, e.g. behind a narrow field of view); 0 = 1.25 scanner revolutions. [Limit: >= 0]
@@ -35,7 +36,7 @@ struct MotionGuardConfig {
   double release_after_s = 0.0;
 };
 
-/// The sliver tolerance of 'config' in cells at 'resolution_m' (see max_gap_m).
+/// The sliver tolerance of 'config' in whole cells at 'resolution_m' (see max_gap_m).
 int sliverCells(const MotionGuardConfig& config, double resolution_m);
 
 /// Adds "guard.*" parameters for 'config' to 'out'.

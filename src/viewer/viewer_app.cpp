@@ -666,6 +666,7 @@ class ViewerApp {
                 sim_->scanning() ? ", scanning" : "");
     ImGui::Text("replans %d  stops %d", m.replans, m.stops);
     ImGui::Text("fallbacks %d  contacts %d", m.fallbacks, m.contacts);
+    ImGui::Text("guard holds %d (%.1f s)", m.holds, m.time_held_s);
     if (!save_message_.empty()) ImGui::TextWrapped("%s", save_message_.c_str());
 
     ImGui::Separator();

@@ -126,12 +126,15 @@ TEST(MotionGuard, MatchesABruteForceOverlapTest) {
 namespace exsim {
 namespace {
 
-TEST(MotionGuard, GapToleranceIsAtLeastOneCellUnlessOff) {
+// Cells wider than the gap tolerance leave no slivers: at 5 cm a one-cell gap can hide a
+// pole of one cell.
+TEST(MotionGuard, GapToleranceInWholeCells) {
   MotionGuardConfig c;
   c.max_gap_m = 0.02;
   EXPECT_EQ(sliverCells(c, 0.01), 2);
-  EXPECT_EQ(sliverCells(c, 0.04), 1);
-  EXPECT_EQ(sliverCells(c, 0.05), 1);
+  EXPECT_EQ(sliverCells(c, 0.02), 1);
+  EXPECT_EQ(sliverCells(c, 0.04), 0);
+  EXPECT_EQ(sliverCells(c, 0.05), 0);
   c.max_gap_m = 0.0;
   EXPECT_EQ(sliverCells(c, 0.01), 0);
 }
