@@ -168,6 +168,65 @@ struct KnowledgeMapView {
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);
   }
+  /// The fast path of gridDijkstra for a cell 'c' whose 8 neighbours c + offset[k] all lie in
+  /// the grid: bit k of 'traversable' and of 'goal' as traversable() and goal() would say.
+  /// One byte per neighbour and two table lookups; the valid-frontier rule runs only for
+  /// frontier cells it has not rejected yet.
+  void neighbourMasks(std::uint32_t c, const std::ptrdiff_t* offset, unsigned& traversable,
+                      unsigned& goal) const {
+    // By the low passage bits: 1 = traversable, and whether the rule must be asked.
+    static constexpr auto kTable = [] {
+      struct Tables {
+        std::uint8_t trav_cross[16], trav_known[16], ask[16];
+      } t{};
+      for (unsigned p = 0; p < 16; ++p) {
+        const unsigned kind = p & KnowledgeMap::kPassKindMask;
+        const bool ask = (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
+                         KnowledgeMap::kPassFrontier;
+        t.ask[p] = ask ? 1 : 0;
+        t.trav_known[p] = kind == KnowledgeMap::kPassTraversable ? 1 : 0;
+        t.trav_cross[p] = kind == KnowledgeMap::kPassTraversable ||
+                                  (kind == KnowledgeMap::kPassThinCandidate && !ask)
+                              ? 1
+                              : 0;
+      }
+      return t;
+    }();
+    unsigned p[8];
+    unsigned all = 0xFFu, any = 0;
+    for (int k = 0; k < 8; ++k) {
+      p[k] = map->passage(static_cast<std::size_t>(c + offset[k])) & 15u;
+      all &= p[k];
+      any |= p[k];
+    }
+    // Open known space, the common case: every neighbour traversable (kind bits 01), and
+    // traversable cells are known free, so never goals.
+    if ((all & KnowledgeMap::kPassTraversable) && !(any & KnowledgeMap::kPassThinCandidate)) {
+      traversable = 0xFFu;
+      goal = 0;
+      return;
+    }
+    const std::uint8_t* trav_table = cross_thin_unknown ? kTable.trav_cross : kTable.trav_known;
+    unsigned t = 0, ask = 0;
+    for (int k = 0; k < 8; ++k) {
+      t |= static_cast<unsigned>(trav_table[p[k]]) << k;
+      ask |= static_cast<unsigned>(kTable.ask[p[k]]) << k;
+    }
+    unsigned g = 0;
+    while (ask) {
+      const int k = __builtin_ctz(ask);
+      ask &= ask - 1;
+      const auto n = static_cast<std::size_t>(c + offset[k]);
+      if (map->isValidFrontier(n)) {
+        g |= 1u << k;
+      } else if (cross_thin_unknown && (map->passage(n) & KnowledgeMap::kPassKindMask) ==
+                                           KnowledgeMap::kPassThinCandidate) {
+        t |= 1u << k;  // a thin candidate that is no valid frontier: thin unknown
+      }
+    }
+    traversable = t;
+    goal = g;
+  }
 };
 
 /// BFFPQ: the closest valid frontier from the robot at 'robot_cell' over the map's C-space.

@@ -105,8 +105,8 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   for (std::uint64_t cur = 0;;) {
     std::vector<std::uint32_t>& bucket = ws.bucket(b);
     // Every neighbour of a cell popped at 'cur' goes to one of two buckets: cur + O or cur + D.
-    const std::size_t b_orth = b + kOrthogonalStepCost >= K ? b + kOrthogonalStepCost - K
-                                                            : b + kOrthogonalStepCost;
+    const std::size_t b_orth =
+        b + kOrthogonalStepCost >= K ? b + kOrthogonalStepCost - K : b + kOrthogonalStepCost;
     const std::size_t b_diag =
         b + kDiagonalStepCost >= K ? b + kDiagonalStepCost - K : b + kDiagonalStepCost;
     std::vector<std::uint32_t>& q_orth = ws.bucket(b_orth);
@@ -129,34 +129,54 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
-      bool inside[8];
-      bool trav[8];
-      for (int k = 0; k < 8; ++k) {
-        inside[k] = interior || (x + kGridDirections[k].dx >= 0 && x + kGridDirections[k].dx < w &&
-                                 y + kGridDirections[k].dy >= 0 && y + kGridDirections[k].dy < h);
-        trav[k] =
-            inside[k] &&
-            view.traversable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offset[k]),
-                             x + kGridDirections[k].dx, y + kGridDirections[k].dy);
+      unsigned trav = 0;  // bit k: neighbour k traversable
+      if constexpr (requires(unsigned m) { view.neighbourMasks(c, offset, m, m); }) {
+        if (interior) {
+          unsigned goal = 0;
+          view.neighbourMasks(c, offset, trav, goal);
+          // Goal test first, so a goal cell's neighbours are not queued after it.
+          if (goal) {
+            out.found = true;
+            out.goal = c;
+            out.frontier = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
+                                                      offset[__builtin_ctz(goal)]);
+            out.scaled_distance = static_cast<std::uint32_t>(cur);
+            return finish(cur);
+          }
+        }
       }
-      // Goal test first, so a goal cell's neighbours are not queued after it. Goal cells are
-      // never traversable, so an all-traversable neighbourhood needs no test.
-      const bool all_trav =
-          trav[0] && trav[1] && trav[2] && trav[3] && trav[4] && trav[5] && trav[6] && trav[7];
-      for (int k = 0; k < 8 && !all_trav; ++k) {
-        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-        if (inside[k] && !trav[k] && view.goal(n)) {
-          out.found = true;
-          out.goal = c;
-          out.frontier = n;
-          out.scaled_distance = static_cast<std::uint32_t>(cur);
-          return finish(cur);
+      if (!interior || !(requires(unsigned m) { view.neighbourMasks(c, offset, m, m); })) {
+        bool inside[8];
+        for (int k = 0; k < 8; ++k) {
+          inside[k] =
+              interior || (x + kGridDirections[k].dx >= 0 && x + kGridDirections[k].dx < w &&
+                           y + kGridDirections[k].dy >= 0 && y + kGridDirections[k].dy < h);
+          if (inside[k] &&
+              view.traversable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offset[k]),
+                               x + kGridDirections[k].dx, y + kGridDirections[k].dy))
+            trav |= 1u << k;
+        }
+        // Goal test first, so a goal cell's neighbours are not queued after it. Goal cells are
+        // never traversable, so an all-traversable neighbourhood needs no test.
+        for (int k = 0; k < 8 && trav != 0xFFu; ++k) {
+          const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+          if (inside[k] && !(trav >> k & 1u) && view.goal(n)) {
+            out.found = true;
+            out.goal = c;
+            out.frontier = n;
+            out.scaled_distance = static_cast<std::uint32_t>(cur);
+            return finish(cur);
+          }
         }
       }
       // Settled neighbours have dist <= cur < the new distance, so the test skips them too.
-      for (int k = 0; k < 4; ++k) {
-        if (!trav[k]) continue;
-        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+      // A diagonal step needs both orthogonal components (no corner cutting).
+      const unsigned o = trav & 15u;
+      const unsigned corner_free = ((o & (o >> 1)) & 1u) | (((o >> 1) & (o >> 2)) & 1u) << 1 |
+                                   (((o >> 2) & (o >> 3)) & 1u) << 2 | ((o & (o >> 3)) & 1u) << 3;
+      for (unsigned m = o; m; m &= m - 1) {
+        const auto n =
+            static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[__builtin_ctz(m)]);
         if (d_orth >= dist[n]) continue;
         if (!orth_fits) {
           out.distance_overflow = true;
@@ -165,11 +185,9 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         dist[n] = static_cast<std::uint32_t>(d_orth);
         q_orth.push_back(n);
       }
-      for (int k = 4; k < 8; ++k) {
-        if (!(trav[k] && trav[kDiagonalComponents[k - 4][0]] &&
-              trav[kDiagonalComponents[k - 4][1]]))
-          continue;
-        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+      for (unsigned m = (trav >> 4) & corner_free; m; m &= m - 1) {
+        const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
+                                                  offset[4 + __builtin_ctz(m)]);
         if (d_diag >= dist[n]) continue;
         if (!diag_fits) {
           out.distance_overflow = true;
