@@ -233,6 +233,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.time_turning_s = j.at("time_turning_s").get<double>();
     m.max_wheel_speed_mps = j.value("max_wheel_speed_mps", 0.0);
     m.beams = j.value("beams", std::int64_t{0});
+    m.planning_cells_settled = j.value("planning_cells_settled", std::int64_t{0});
     m.planning_wall_s = j.at("planning_wall_s").get<double>();
     m.wall_s = j.at("wall_s").get<double>();
   } catch (const nlohmann::json::exception& e) {

@@ -73,6 +73,7 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["time_turning_s"] = m.time_turning_s;
   j["max_wheel_speed_mps"] = m.max_wheel_speed_mps;
   j["beams"] = m.beams;
+  j["planning_cells_settled"] = m.planning_cells_settled;
   j["planning_wall_s"] = m.planning_wall_s;
   j["wall_s"] = m.wall_s;
   j["real_time_factor"] = m.wall_s > 0 ? m.exploration_time_s / m.wall_s : 0.0;

@@ -34,16 +34,25 @@ CellRun discRowOverlap(const GridGeometry& g, Vec2 center, double radius_m, int 
   return run;
 }
 
-bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {
-  const GridGeometry& g = truth.geometry();
+void discCells(const GridGeometry& g, Vec2 center, double radius_m, DiscCells& out) {
+  out.center = center;
+  out.radius_m = radius_m;
+  out.rows.clear();
+  if (!(radius_m > 0.0)) return;
   const double res = g.resolution;
-  if (!(radius_m > 0.0)) return false;
-  const int row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
+  out.row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
   const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
+  for (int y = out.row_lo; y <= row_hi; ++y)
+    out.rows.push_back(discRowOverlap(g, center, radius_m, y));
+}
+
+bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc) {
+  const GridGeometry& g = truth.geometry();
   const auto* cells = reinterpret_cast<const unsigned char*>(truth.data().data());
-  for (int y = row_lo; y <= row_hi; ++y) {
-    const CellRun run = discRowOverlap(g, center, radius_m, y);
+  for (std::size_t k = 0; k < disc.rows.size(); ++k) {
+    const CellRun run = disc.rows[k];
     if (run.empty()) continue;
+    const int y = disc.row_lo + static_cast<int>(k);
     // Any overlapping cell outside the grid counts as occupied.
     if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
     const unsigned char* row =
@@ -54,6 +63,12 @@ bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {
     }
   }
   return false;
+}
+
+bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {
+  DiscCells disc;
+  discCells(truth.geometry(), center, radius_m, disc);
+  return discOverlapsOccupied(truth, disc);
 }
 
 }  // namespace exsim

@@ -3,6 +3,8 @@
 #include "grid/cell.h"
 #include "grid/grid.h"
 
+#include <vector>
+
 namespace exsim {
 
 /// True if the disc of 'radius_m' around 'center' overlaps an occupied cell of the ground
@@ -21,5 +23,26 @@ struct CellRun {
 /// The cells of grid row 'y' that overlap the disc, by the same exact test as
 /// discOverlapsOccupied (one contiguous run per row); not clipped to the grid.
 CellRun discRowOverlap(const GridGeometry& geometry, Vec2 center, double radius_m, int y);
+
+/// The cells a disc overlaps, row by row: rows[k] is row row_lo + k (discRowOverlap). Kept by
+/// the simulation for the robot's body, so each pose's rows are computed once.
+struct DiscCells {
+  Vec2 center{};
+  double radius_m = 0.0;
+  int row_lo = 0;
+  std::vector<CellRun> rows;
+  /// The run of row 'y' (empty outside the disc).
+  CellRun row(int y) const {
+    const int k = y - row_lo;
+    return k >= 0 && k < static_cast<int>(rows.size()) ? rows[static_cast<std::size_t>(k)]
+                                                       : CellRun{};
+  }
+};
+
+/// Fills 'out' with the cells of the disc (reusing its memory).
+void discCells(const GridGeometry& geometry, Vec2 center, double radius_m, DiscCells& out);
+
+/// discOverlapsOccupied for precomputed disc cells.
+bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc);
 
 }  // namespace exsim

@@ -66,16 +66,21 @@ bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells) {
 
 GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double radius_m,
                          int sliver_cells) {
+  DiscCells a, b;
+  discCells(map.geometry(), from, radius_m, a);
+  discCells(map.geometry(), to, radius_m, b);
+  return checkMotion(map, a, b, sliver_cells);
+}
+
+GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
+                         int sliver_cells) {
   const GridGeometry& g = map.geometry();
-  if (!(radius_m > 0.0)) return GuardVerdict::Clear;
-  const double res = g.resolution;
-  const int row_lo = static_cast<int>(std::floor((to.y - radius_m - g.origin_y) / res)) - 1;
-  const int row_hi = static_cast<int>(std::floor((to.y + radius_m - g.origin_y) / res)) + 1;
   GuardVerdict verdict = GuardVerdict::Clear;
-  for (int y = row_lo; y <= row_hi; ++y) {
-    const CellRun next = discRowOverlap(g, to, radius_m, y);
+  for (std::size_t k = 0; k < to.rows.size(); ++k) {
+    const CellRun next = to.rows[k];
     if (next.empty()) continue;
-    const CellRun now = discRowOverlap(g, from, radius_m, y);
+    const int y = to.row_lo + static_cast<int>(k);
+    const CellRun now = from.row(y);
     // Newly covered cells of this row: 'next' minus 'now', at most two runs.
     CellRun parts[2] = {next, {}};
     if (!now.empty() && now.hi >= next.lo && now.lo <= next.hi) {

@@ -3,6 +3,7 @@
 #include "grid/cell.h"
 #include "grid/parameter.h"
 #include "mapping/knowledge_map.h"
+#include "robot/contact.h"
 
 namespace exsim {
 
@@ -63,6 +64,9 @@ bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells);
 /// contact test's rule) from 'from' to 'to': the worst cell among those that overlap the disc
 /// at 'to' but not at 'from'. Obstacle beats Unknown.
 GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double radius_m,
+                         int sliver_cells);
+/// The same test on precomputed body cells (robot/contact.h), of equal radius.
+GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
                          int sliver_cells);
 
 }  // namespace exsim

@@ -57,6 +57,9 @@ struct RunMetrics {
   double time_turning_s = 0.0;
   /// Largest |wheel speed| commanded. [Units: m/s]
   double max_wheel_speed_mps = 0.0;
+  /// Cells the closest-frontier searches settled, summed over all plans: the planning work,
+  /// deterministic unlike the wall times.
+  std::int64_t planning_cells_settled = 0;
   /// Wall time spent planning, and in the whole run (not deterministic). [Units: s]
   double planning_wall_s = 0.0;
   double wall_s = 0.0;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "grid/error.h"
 #include "grid/map_io.h"
@@ -188,6 +189,7 @@ void Simulation::plan(ReplanReason reason) {
   const GridGeometry& g = knowledge_.geometry();
   last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search);
   const FrontierSearchResult& r = last_plan_;
+  metrics_.planning_cells_settled += static_cast<std::int64_t>(r.cells_settled);
   has_goal_ = false;
   path_ = ReferencePath();
   grid_path_.clear();
@@ -252,11 +254,24 @@ bool Simulation::pathBlocked() {
   return false;
 }
 
+const DiscCells& Simulation::bodyNow() {
+  if (body_now_.center.x != pose_.x || body_now_.center.y != pose_.y || body_now_.rows.empty())
+    discCells(world_->truth.geometry(), {pose_.x, pose_.y}, config_.robot.radius_m, body_now_);
+  return body_now_;
+}
+
+const DiscCells& Simulation::bodyNext(const Pose2& next) {
+  if (next.x == pose_.x && next.y == pose_.y) return bodyNow();
+  if (body_next_.center.x != next.x || body_next_.center.y != next.y || body_next_.rows.empty())
+    discCells(world_->truth.geometry(), {next.x, next.y}, config_.robot.radius_m, body_next_);
+  return body_next_;
+}
+
 GuardVerdict Simulation::guardHolds(const Pose2& next) {
   const bool translates = next.x != pose_.x || next.y != pose_.y;
   GuardVerdict verdict = GuardVerdict::Clear;
   if (config_.guard.enabled && !strategy_->manual() && translates) {
-    verdict = checkMotion(knowledge_, {pose_.x, pose_.y}, {next.x, next.y}, config_.robot.radius_m,
+    verdict = checkMotion(knowledge_, bodyNow(), bodyNext(next),
                           sliverCells(config_.guard, knowledge_.geometry().resolution));
     if (released_left_m_ > 0.0) {
       released_left_m_ -= std::hypot(next.x - pose_.x, next.y - pose_.y);
@@ -415,7 +430,7 @@ bool Simulation::step() {
       events_.push_back({time_s_, "fallback", toString(follower_.lastFallback())});
     }
   }
-  if (discOverlapsOccupied(world_->truth, {next.x, next.y}, config_.robot.radius_m)) {
+  if (discOverlapsOccupied(world_->truth, bodyNext(next))) {
     // The body would touch the truth: the robot stays where it is. One contact is counted
     // (and one replan forced) per episode; the episode ends once the robot moves freely.
     if (!in_contact_) {
@@ -435,6 +450,7 @@ bool Simulation::step() {
       in_contact_ = false;
       scanned_here_ = false;
     }
+    if (next.x != pose_.x || next.y != pose_.y) std::swap(body_now_, body_next_);
     pose_ = next;
   }
   wheels_ = wheels;

@@ -138,6 +138,10 @@ class Simulation {
   bool guard_blocked_event_ = false;
   bool held_near_goal_event_ = false;
   double held_before_goal_m_ = 0.0;
+  // The body's cells at the current pose and at the next one (each computed once per pose).
+  DiscCells body_now_, body_next_;
+  const DiscCells& bodyNow();
+  const DiscCells& bodyNext(const Pose2& next);
   // After a released hold the body may go this much further into unseen space.
   double released_left_m_ = 0.0;
 
