@@ -213,6 +213,13 @@ void Simulation::plan(ReplanReason reason) {
     }
     follower_.setPath(path_, pose_);
     checked_blocked_version_ = knowledge_.blockedVersion();
+    path_cells_.clear();
+    for (double s = 0.0; s <= path_.length(); s += g.resolution) {
+      const Vec2 p = path_.sample(s).position;
+      const Cell c = g.toCell(p.x, p.y);
+      const auto i = g.contains(c) ? static_cast<std::uint32_t>(g.index(c)) : 0xFFFFFFFFu;
+      if (path_cells_.empty() || path_cells_.back().index != i) path_cells_.push_back({i, s});
+    }
     events_.push_back({time_s_, "replan",
                        std::string(replanReasonName(reason)) +
                            fmt(" goal=%.3f,%.3f", g.cellCenter(r.goal).x, g.cellCenter(r.goal).y)});
@@ -241,14 +248,14 @@ void Simulation::plan(ReplanReason reason) {
 bool Simulation::pathBlocked() {
   if (!has_goal_ || knowledge_.blockedVersion() == checked_blocked_version_) return false;
   checked_blocked_version_ = knowledge_.blockedVersion();
-  // Only the part still ahead matters; sampled at the grid resolution.
-  const GridGeometry& g = knowledge_.geometry();
-  const double step = g.resolution;
-  for (double s = follower_.abscissa(); s <= path_.length(); s += step) {
-    const Vec2 p = path_.sample(s).position;
-    const Cell c = g.toCell(p.x, p.y);
-    if (!g.contains(c) ||
-        !plannerTraversable(knowledge_, g.index(c), config_.search.cross_thin_unknown))
+  // Only the part still ahead matters: the cells from the one holding the target on.
+  const double ahead = follower_.abscissa();
+  auto it = std::upper_bound(path_cells_.begin(), path_cells_.end(), ahead,
+                             [](double s, const PathCell& c) { return s < c.s; });
+  if (it != path_cells_.begin()) --it;
+  for (; it != path_cells_.end(); ++it) {
+    if (it->index == 0xFFFFFFFFu ||
+        !plannerTraversable(knowledge_, it->index, config_.search.cross_thin_unknown))
       return true;
   }
   return false;

@@ -121,6 +121,13 @@ class Simulation {
   ReferencePath path_;
   std::vector<Cell> grid_path_;
   std::uint64_t checked_blocked_version_ = 0;
+  // The cells under the reference path, sampled at the grid resolution once per plan, with the
+  // abscissa where each is first met (pathBlocked checks those still ahead).
+  struct PathCell {
+    std::uint32_t index;
+    double s;
+  };
+  std::vector<PathCell> path_cells_;
 
   // Events carried to the next decision.
   bool contact_event_ = false;
