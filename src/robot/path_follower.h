@@ -78,6 +78,12 @@ class PathFollower {
   /// tolerance) of the closest distance (projectFirst), so a closed path starts at s = 0.
   /// The counters keep running (see resetStats).
   void setPath(ReferencePath path, const Pose2& pose);
+  /// Turns on the spot towards the path before driving it (counted as a heading fallback):
+  /// for a robot that was stopped next to an obstacle, where the law's curved approach would
+  /// swing the body into it.
+  void turnToPath(const Pose2& pose) {
+    if (!path_.empty() && !p_.finished) startFallback(FallbackReason::Heading, pose);
+  }
   /// Drops the path: the follower commands zero speeds.
   void clearPath();
   /// Zeroes the counters.

@@ -52,7 +52,7 @@ bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells) {
         return false;
     }
   }
-  static constexpr int kAxes[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  static constexpr int kAxes[2][2] = {{1, 0}, {0, 1}};
   for (const auto& a : kAxes) {
     bool plus = false, minus = false;
     for (int k = 1; k <= sliver_cells && !(plus && minus); ++k) {

@@ -15,9 +15,10 @@ namespace exsim {
 // has looked there. Only the cells the body newly covers count, so a robot whose body
 // already overlaps unknown space (at the start, after a turn) can still move out of it.
 //
-// A sliver is an unknown cell with known free cells close on both sides along one of the
-// four grid axes (x, y, the two diagonals), the gap between two neighbouring beams, that
-// touches no known occupied cell (such a cell is more likely an obstacle's unseen surface).
+// A sliver is an unknown cell with known free cells close on both sides along x or y, the
+// gap between two neighbouring beams, that touches no known occupied cell (such a cell is
+// more likely an obstacle's unseen surface). Free cells only diagonally on both sides do not
+// count: that is how an obstacle's corner looks between two grazing beams.
 // Only an obstacle feature as thin as the gap fits in it. With 1 degree beams at 1 cm, gaps
 // are 1 cell wide 0.6 m from where a beam left and 2 cells at 1.1 m.
 
@@ -56,8 +57,8 @@ enum class GuardVerdict {
 /// "clear", "unknown", "obstacle".
 const char* guardVerdictName(GuardVerdict verdict);
 
-/// True if the unknown cell (x, y) is a sliver: no known occupied 8-neighbour, and along some
-/// grid axis a known free cell within 'sliver_cells' on both sides.
+/// True if the unknown cell (x, y) is a sliver: no known occupied 8-neighbour, and along x or
+/// along y a known free cell within 'sliver_cells' on both sides.
 bool isSliver(const KnowledgeMap& map, int x, int y, int sliver_cells);
 
 /// The guard's test for moving the body (a disc of 'radius_m', cells overlapping it by the

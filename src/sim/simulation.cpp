@@ -212,6 +212,8 @@ void Simulation::plan(ReplanReason reason) {
       path_.lineTo({pose_.x, pose_.y}, c);
     }
     follower_.setPath(path_, pose_);
+    if (turn_first_) follower_.turnToPath(pose_);
+    turn_first_ = false;
     checked_blocked_version_ = knowledge_.blockedVersion();
     path_cells_.clear();
     for (double s = 0.0; s <= path_.length(); s += g.resolution) {
@@ -311,7 +313,7 @@ GuardVerdict Simulation::guardHolds(const Pose2& next) {
                                       : std::string())});
   }
   metrics_.time_held_s += dt_;
-  if (verdict == GuardVerdict::Obstacle) guard_blocked_event_ = true;
+  if (verdict == GuardVerdict::Obstacle) guard_blocked_event_ = turn_first_ = true;
   if (verdict == GuardVerdict::Unknown && has_goal_ &&
       path_.length() - follower_.abscissa() <= 2.0 * config_.robot.radius_m) {
     held_near_goal_event_ = true;

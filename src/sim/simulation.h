@@ -144,6 +144,8 @@ class Simulation {
   double hold_since_s_ = 0.0;
   bool guard_blocked_event_ = false;
   bool held_near_goal_event_ = false;
+  // Held by a known obstacle: the next path starts with a turn on the spot towards it.
+  bool turn_first_ = false;
   double held_before_goal_m_ = 0.0;
   // The body's cells at the current pose and at the next one (each computed once per pose).
   DiscCells body_now_, body_next_;

@@ -36,12 +36,17 @@ TEST(MotionGuard, SliverNeedsFreeCellsCloseOnBothSides) {
   EXPECT_FALSE(isSliver(map, 11, 50, 0));
 }
 
-TEST(MotionGuard, DiagonalGapIsASliver) {
+// An unknown cell with free cells only diagonally on both sides is how an obstacle's corner
+// looks from two grazing beams, not a gap between beams (whose cells have free orthogonal
+// neighbours).
+TEST(MotionGuard, DiagonalNeighboursAloneDoNotMakeASliver) {
   KnowledgeMap map = emptyMap();
-  map.markFree(map.geometry().index({41, 41}));
-  map.markFree(map.geometry().index({39, 39}));
+  map.markFree(map.geometry().index({41, 39}));
+  map.markFree(map.geometry().index({39, 41}));
+  EXPECT_FALSE(isSliver(map, 40, 40, 2));
+  map.markFree(map.geometry().index({39, 40}));
+  map.markFree(map.geometry().index({41, 40}));
   EXPECT_TRUE(isSliver(map, 40, 40, 1));
-  EXPECT_FALSE(isSliver(map, 40, 41, 1));
 }
 
 TEST(MotionGuard, UnknownCellTouchingAnObstacleIsNeverASliver) {
