@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -19,18 +21,10 @@ struct Result {
   std::string out;
 };
 
-// Runs exsim with 'args' (shell syntax); stderr joins stdout when 'merge' is set.
+// Runs exsim with 'args' (shell syntax); stderr is appended to stdout when 'merge' is set.
 Result runExsim(const std::string& args, bool merge = false) {
-  const std::string cmd = std::string(EXSIM_BIN) + " " + args + (merge ? " 2>&1" : " 2>/dev/null");
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const exsim_cli_test::CliRun run = exsim_cli_test::runExsim(args);
+  return {run.code, merge ? run.out + run.err : run.out};
 }
 
 fs::path scratchDir(const std::string& name) {
