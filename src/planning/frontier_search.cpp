@@ -60,6 +60,10 @@ void describeParameters(FrontierSearchConfig& config, ParameterList& out) {
                  "0 = 2 x robot "
                  "radius [m]",
                  0.0});
+  out.push_back({"planning.goal_region_m", &config.goal_region_m,
+                 "The goal's frontier is explored once no valid frontier cell is left within "
+                 "this distance of the one it aimed at; 0 = that cell alone [m]",
+                 0.0, 100.0});
   out.push_back({"planning.cross_thin_unknown", &config.cross_thin_unknown,
                  "Plan across thin unknown cells (slivers between beams) with no known obstacle "
                  "within the robot "

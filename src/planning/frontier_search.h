@@ -40,6 +40,11 @@ struct FrontierSearchConfig {
   /// Also plan across thin unknown cells (slivers between beams, see above); false = known
   /// free C-space only.
   bool cross_thin_unknown = true;
+  /// A goal's frontier counts as explored (the replan trigger of crs and cr) once no valid
+  /// frontier cell is left within this distance of the frontier cell it aimed at: at 1 cm a
+  /// frontier is a region of cells, and the one next to the goal is often explored while its
+  /// neighbours are not. 0 = that single cell. [Limit: >= 0] [Units: m]
+  double goal_region_m = 0.35;
 };
 
 /// Why a search ended.

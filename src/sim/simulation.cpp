@@ -247,6 +247,37 @@ void Simulation::plan(ReplanReason reason) {
   metrics_.planning_wall_s += seconds(Clock::now() - t0);
 }
 
+bool Simulation::goalFrontierExplored() {
+  const GridGeometry& g = knowledge_.geometry();
+  if (knowledge_.isValidFrontier(g.index(goal_frontier_))) return false;
+  // The cell is explored; the frontier region it belonged to may not be: aim at the valid
+  // frontier cell nearest to it within the region radius (ties: scan order), if any.
+  const int r = static_cast<int>(std::floor(config_.search.goal_region_m / g.resolution + 1e-9));
+  const long long r2 = static_cast<long long>(r) * r;
+  long long best = r2 + 1;
+  Cell found{-1, -1};
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const long long d2 = static_cast<long long>(dx) * dx + static_cast<long long>(dy) * dy;
+      if (d2 >= best) continue;
+      const Cell c{goal_frontier_.x + dx, goal_frontier_.y + dy};
+      if (!g.contains(c)) continue;
+      const std::size_t i = g.index(c);
+      const std::uint8_t p = knowledge_.passage(i);
+      if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
+          KnowledgeMap::kPassFrontier)
+        continue;
+      if (knowledge_.isValidFrontier(i)) {
+        best = d2;
+        found = c;
+      }
+    }
+  }
+  if (found.x < 0) return true;
+  goal_frontier_ = found;
+  return false;
+}
+
 bool Simulation::pathBlocked() {
   if (!has_goal_ || knowledge_.blockedVersion() == checked_blocked_version_) return false;
   checked_blocked_version_ = knowledge_.blockedVersion();
@@ -325,7 +356,6 @@ GuardVerdict Simulation::guardHolds(const Pose2& next) {
 bool Simulation::step() {
   if (status_ != RunStatus::Running) return false;
   const auto wall0 = Clock::now();
-  const GridGeometry& g = knowledge_.geometry();
 
   // 1. Scan: one beam, then the map, frontiers and C-space.
   beam_.clear();
@@ -364,7 +394,7 @@ bool Simulation::step() {
     ev.contact = contact_event_;
     ev.follow_failed = follow_failed_event_;
     ev.path_blocked = pathBlocked() || guard_blocked_event_;
-    ev.goal_explored = has_goal_ && !knowledge_.isValidFrontier(g.index(goal_frontier_));
+    ev.goal_explored = has_goal_ && goalFrontierExplored();
     ev.idle = !has_goal_ && !ev.scan_finished && !ev.goal_reached;
     ev.held_near_goal = held_near_goal_event_;
     const StrategyAction action = strategy_->decide({knowledge_, pose_, time_s_, ev});

@@ -85,6 +85,9 @@ class Simulation {
   void plan(ReplanReason reason);
   void startScan(bool is_stop);
   bool pathBlocked();
+  // True once the goal's frontier region is explored (planning.goal_region_m); otherwise the
+  // goal frontier moves to the nearest valid frontier cell of the region.
+  bool goalFrontierExplored();
   // The motion guard on the move to 'next' (see motion_guard.h): Clear, or why to hold.
   GuardVerdict guardHolds(const Pose2& next);
   void recordTimeline();

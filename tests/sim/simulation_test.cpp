@@ -151,6 +151,23 @@ TEST(Simulation, MotionGuardPreventsContactsWithUnseenObstacles) {
   EXPECT_EQ(blind.metrics.holds, 0);
 }
 
+// crs and cr replan when the goal's frontier is explored. At 1 cm a frontier is a region: the
+// single cell next to the goal is often explored while its neighbours are not, and the goal
+// frontier then moves to the nearest valid cell of the region instead of forcing a new plan.
+TEST(Simulation, GoalFrontierRegionSparesReplans) {
+  SimConfig config;
+  auto w = world("simple");
+  const Pose2 start = startForSeed(*w, config, 2);
+  const RunResult region = runExploration(w, config, "cr", start);
+  config.search.goal_region_m = 0.0;
+  const RunResult cell = runExploration(w, config, "cr", start);
+  const auto explored = static_cast<std::size_t>(ReplanReason::GoalExplored);
+  EXPECT_EQ(region.status, RunStatus::Complete);
+  EXPECT_EQ(cell.status, RunStatus::Complete);
+  EXPECT_GT(cell.metrics.replans_by_reason[explored], 0);
+  EXPECT_LT(region.metrics.replans_by_reason[explored], cell.metrics.replans_by_reason[explored]);
+}
+
 TEST(Simulation, SameSeedSameResult) {
   SimConfig config;
   auto w = world("simple");
