@@ -6,10 +6,13 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace exsim_cli_test {
 
@@ -39,6 +42,56 @@ inline CliRun runExsim(const std::string& args) {
   std::ifstream e(err_file);
   r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
   fs::remove(err_file);
+  return r;
+}
+
+/// A fresh directory under the system temp dir, removed with everything in it at the end.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& prefix = "exsim_cli") {
+    std::string tmpl = (std::filesystem::temp_directory_path() / (prefix + "_XXXXXX")).string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The whole file as bytes ("" if it cannot be read).
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// Writes 'bytes' to 'path'.
+inline void spit(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+/// 's' in single quotes for the shell.
+inline std::string q(const std::string& s) {
+  return "'" + s + "'";
+}
+
+/// Runs `ENV exsim ARGS` through the shell with stdout and stderr going to files in 'dir'
+/// (so large outputs and binary data are safe), and reads them back.
+inline CliRun exsim(const TempDir& dir, const std::string& args, const std::string& env = "") {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string cmd =
+      env + " '" + std::string(EXSIM_BIN) + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
   return r;
 }
 

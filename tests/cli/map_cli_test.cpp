@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_runner.h"
 #include "grid/bundled_maps.h"
 #include "grid/map_generators.h"
 #include "grid/map_io.h"
@@ -20,53 +21,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "exsim_map_cli_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+using exsim_cli_test::CliRun;
+using exsim_cli_test::exsim;
+using exsim_cli_test::q;
+using exsim_cli_test::slurp;
+using exsim_cli_test::spit;
 
- private:
-  fs::path path_;
+// Each test's scratch directory.
+struct TempDir : exsim_cli_test::TempDir {
+  TempDir() : exsim_cli_test::TempDir("exsim_map_cli") {}
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs the exsim binary with 'args' (already shell-quoted where needed).
-CliRun exsim(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string cmd =
-      std::string("'") + EXSIM_BIN + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string q(const std::string& s) {
-  return "'" + s + "'";
-}
 
 TEST(MapCli, MapsListsEveryBundledMapInATable) {
   TempDir dir;

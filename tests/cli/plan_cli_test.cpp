@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_runner.h"
 #include "grid/raster_image.h"
 #include "render/plan_drawing.h"
 
@@ -21,48 +22,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "exsim_plan_cli_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+using exsim_cli_test::CliRun;
+using exsim_cli_test::exsim;
+using exsim_cli_test::q;
+using exsim_cli_test::slurp;
+using exsim_cli_test::spit;
 
- private:
-  fs::path path_;
+// Each test's scratch directory.
+struct TempDir : exsim_cli_test::TempDir {
+  TempDir() : exsim_cli_test::TempDir("exsim_plan_cli") {}
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CliRun exsim(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string cmd =
-      std::string("'") + EXSIM_BIN + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string q(const std::string& s) {
-  return "'" + s + "'";
-}
 
 // A 6 m x 6 m ROS map at 5 cm: a 3 m room (walls 0.1 m thick on x, y = 1.5 and 4.5) in free
 // space, optionally with a 1 m doorway in its east wall (y in [2.5, 3.5)). Returns the YAML.
