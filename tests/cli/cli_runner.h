@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <stdexcept>
 #include <string>
-#include <system_error>
+
+#include "support/temp_dir.h"
 
 namespace exsim_cli_test {
 
@@ -45,25 +45,7 @@ inline CliRun runExsim(const std::string& args) {
   return r;
 }
 
-/// A fresh directory under the system temp dir, removed with everything in it at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& prefix = "exsim_cli") {
-    std::string tmpl = (std::filesystem::temp_directory_path() / (prefix + "_XXXXXX")).string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using exsim_test::TempDir;
 
 /// The whole file as bytes ("" if it cannot be read).
 inline std::string slurp(const std::string& path) {

@@ -16,6 +16,7 @@
 
 #include "experiment/run_output.h"
 #include "grid/error.h"
+#include "support/temp_dir.h"
 
 namespace exsim {
 namespace {
@@ -331,21 +332,9 @@ TEST(Findings, MissingStrategiesAreNotTestable) {
 
 // ---- Reading an experiment directory ---------------------------------------------------------
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "exsim_report_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+// Each test's scratch directory.
+struct TempDir : exsim_test::TempDir {
+  TempDir() : exsim_test::TempDir("exsim_report") {}
 };
 
 TEST(ReadResults, ReadsRunDirectoriesOnceAndListsMissingOnes) {

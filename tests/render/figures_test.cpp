@@ -12,27 +12,16 @@
 
 #include "render/figure_files.h"
 #include "sim/simulation.h"
+#include "support/temp_dir.h"
 
 namespace exsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "exsim_figures_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+// Each test's scratch directory.
+struct TempDir : exsim_test::TempDir {
+  TempDir() : exsim_test::TempDir("exsim_figures") {}
 };
 
 // A 10 x 6 world at 0.5 m (origin (-1, 2)): occupied except a free block at columns 2..5,

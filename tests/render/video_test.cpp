@@ -17,27 +17,16 @@
 #include "experiment/single_run.h"
 #include "grid/error.h"
 #include "render/figure_files.h"
+#include "support/temp_dir.h"
 
 namespace exsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "exsim_video_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+// Each test's scratch directory.
+struct TempDir : exsim_test::TempDir {
+  TempDir() : exsim_test::TempDir("exsim_video") {}
 };
 
 TEST(VideoRules, FrameSizeIsEvenWithTheLongerSideGiven) {
