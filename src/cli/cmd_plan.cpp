@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/common.h"
 #include "grid/error.h"
 #include "grid/map_io.h"
 #include "mapping/knowledge_map.h"
@@ -36,55 +37,15 @@ struct PlanArgs {
   bool json = false;
 };
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
-Pose2 parsePose(const std::string& text) {
-  const std::string expected =
-      "--pose: expected X,Y,THETA (metres, metres, radians), got '" + text + "'";
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    std::size_t used = 0;
-    double d = 0.0;
-    try {
-      d = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < part.size() && part[used] == ' ') ++used;
-    if (part.empty() || used != part.size() || !std::isfinite(d)) throw InputError(expected);
-    v.push_back(d);
-  }
-  if (v.size() != 3 || text.empty() || text.back() == ',') throw InputError(expected);
-  return {v[0], v[1], v[2]};
-}
-
 void plan(const PlanArgs& a) {
-  const Pose2 pose = parsePose(a.pose);
+  const Pose2 pose = parsePose(a.pose, "--pose");
   const ScannerConfig sc = scannerPreset(a.scanner);
   MapLoadOptions opt;
   opt.resolution_m = a.resolution_m;
   opt.image_resolution_m = a.image_resolution_m;
-  const LoadedMap lm = loadMap(a.map, opt);
+  const LoadedMap lm = loadMapAtPose(a.map, opt, pose);
   const TruthMap& truth = lm.truth;
   const GridGeometry& g = truth.geometry();
-  const Cell rc = g.toCell(pose.x, pose.y);
-  if (!g.contains(rc)) {
-    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") lies outside map '" +
-                     lm.name + "', which covers x in [" + num(g.origin_x) + ", " +
-                     num(g.origin_x + g.widthM()) + "), y in [" + num(g.origin_y) + ", " +
-                     num(g.origin_y + g.heightM()) + ") m");
-  }
-  if (truth.at(rc) == CellState::Occupied) {
-    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") is in an occupied cell (" +
-                     std::to_string(rc.x) + ", " + std::to_string(rc.y) + ") of map '" + lm.name +
-                     "'; pick a free position");
-  }
 
   MappingConfig mc;
   mc.robot_radius_m = a.robot_radius_m;
@@ -103,7 +64,7 @@ void plan(const PlanArgs& a) {
   SmoothingConfig smoothing;
   DijkstraWorkspace ws;
   const auto t0 = std::chrono::steady_clock::now();
-  const FrontierPlan p = planClosestFrontier(km, rc, ws, fc, smoothing);
+  const FrontierPlan p = planClosestFrontier(km, g.toCell(pose.x, pose.y), ws, fc, smoothing);
   const double plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const FrontierSearchResult& r = p.search;
@@ -147,9 +108,9 @@ void plan(const PlanArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else if (r.found) {
     const Vec2 gc = g.cellCenter(r.goal);
-    std::cout << lm.name << ": closest valid frontier goal (" << num(gc.x) << ", " << num(gc.y)
-              << "), " << num(r.distance_m) << " m by grid (" << r.path.size()
-              << " cells), reference path " << num(p.smoothed.path.length()) << " m with "
+    std::cout << lm.name << ": closest valid frontier goal (" << fixed3(gc.x) << ", "
+              << fixed3(gc.y) << "), " << fixed3(r.distance_m) << " m by grid (" << r.path.size()
+              << " cells), reference path " << fixed3(p.smoothed.path.length()) << " m with "
               << p.smoothed.arcs << " arcs and " << p.smoothed.sharp_corners << " sharp corners; "
               << r.cells_settled << " cells settled, " << r.cells_queued << " queued"
               << (r.start_relocated ? ", start relocated" : "") << " -> " << a.out << "\n";

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/common.h"
 #include "grid/error.h"
 #include "grid/map_io.h"
 #include "mapping/frontier_regions.h"
@@ -34,57 +35,15 @@ struct ScanArgs {
   bool json = false;
 };
 
-Pose2 parsePose(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    std::size_t used = 0;
-    double d = 0.0;
-    try {
-      d = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < part.size() && part[used] == ' ') ++used;
-    if (part.empty() || used != part.size() || !std::isfinite(d)) {
-      throw InputError("--pose: expected X,Y,THETA (metres, metres, radians), got '" + text + "'");
-    }
-    v.push_back(d);
-  }
-  if (v.size() != 3 || text.back() == ',') {
-    throw InputError("--pose: expected X,Y,THETA (metres, metres, radians), got '" + text + "'");
-  }
-  return {v[0], v[1], v[2]};
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
 void scan(const ScanArgs& a) {
-  const Pose2 pose = parsePose(a.pose);
+  const Pose2 pose = parsePose(a.pose, "--pose");
   const ScannerConfig sc = scannerPreset(a.scanner);
   MapLoadOptions opt;
   opt.resolution_m = a.resolution_m;
   opt.image_resolution_m = a.image_resolution_m;
-  const LoadedMap lm = loadMap(a.map, opt);
+  const LoadedMap lm = loadMapAtPose(a.map, opt, pose);
   const TruthMap& truth = lm.truth;
   const GridGeometry& g = truth.geometry();
-  const Cell rc = g.toCell(pose.x, pose.y);
-  if (!g.contains(rc)) {
-    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") lies outside map '" +
-                     lm.name + "', which covers x in [" + num(g.origin_x) + ", " +
-                     num(g.origin_x + g.widthM()) + "), y in [" + num(g.origin_y) + ", " +
-                     num(g.origin_y + g.heightM()) + ") m");
-  }
-  if (truth.at(rc) == CellState::Occupied) {
-    throw InputError("--pose: (" + num(pose.x) + ", " + num(pose.y) + ") is in an occupied cell (" +
-                     std::to_string(rc.x) + ", " + std::to_string(rc.y) + ") of map '" + lm.name +
-                     "'; pick a free position");
-  }
   MappingConfig mc;
   mc.robot_radius_m = a.robot_radius_m;
   KnowledgeMap km(g, mc);
@@ -138,15 +97,15 @@ void scan(const ScanArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << lm.name << ": " << fired << " beams (" << a.revolutions << " revolution"
-              << (a.revolutions == 1 ? "" : "s") << ", " << sc.preset << ") from (" << num(pose.x)
-              << ", " << num(pose.y) << ", " << num(pose.theta) << "): " << km.freeCount()
-              << " free, " << km.occupiedCount() << " occupied, " << km.frontierCells().size()
-              << " frontier cells, " << regions.size() << " valid frontier region"
-              << (regions.size() == 1 ? "" : "s") << " (" << valid_cells << " cells) -> " << a.out
-              << " (" << img.width() << " x " << img.height() << " px)\n";
+              << (a.revolutions == 1 ? "" : "s") << ", " << sc.preset << ") from ("
+              << fixed3(pose.x) << ", " << fixed3(pose.y) << ", " << fixed3(pose.theta)
+              << "): " << km.freeCount() << " free, " << km.occupiedCount() << " occupied, "
+              << km.frontierCells().size() << " frontier cells, " << regions.size()
+              << " valid frontier region" << (regions.size() == 1 ? "" : "s") << " (" << valid_cells
+              << " cells) -> " << a.out << " (" << img.width() << " x " << img.height() << " px)\n";
     for (const auto& r : regions) {
-      std::cout << "  valid frontier: " << r.cells.size() << " cells at (" << num(r.centroid_x)
-                << ", " << num(r.centroid_y) << ")\n";
+      std::cout << "  valid frontier: " << r.cells.size() << " cells at (" << fixed3(r.centroid_x)
+                << ", " << fixed3(r.centroid_y) << ")\n";
     }
   }
 }

@@ -8,7 +8,8 @@
 #include "grid/error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"exsim: exploration strategies for a robot with a continuously rotating laser scanner"};
+  CLI::App app{
+      "exsim: exploration strategies for a robot with a continuously rotating laser scanner"};
   app.set_version_flag("--version", std::string("exsim ") + EXSIM_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);

@@ -34,11 +34,7 @@ using exsim_cli_test::exsim;
 using exsim_cli_test::q;
 using exsim_cli_test::slurp;
 using exsim_cli_test::spit;
-
-// Each test's scratch directory.
-struct TempDir : exsim_cli_test::TempDir {
-  TempDir() : exsim_cli_test::TempDir("exsim_bench_cli") {}
-};
+using exsim_cli_test::TempDir;
 
 // A 3 x 2 m room at 5 cm (60 x 40 pixels) split by a wall with a doorway at the top.
 void writeTinyMap(const TempDir& dir) {

@@ -26,11 +26,7 @@ using exsim_cli_test::exsim;
 using exsim_cli_test::q;
 using exsim_cli_test::slurp;
 using exsim_cli_test::spit;
-
-// Each test's scratch directory.
-struct TempDir : exsim_cli_test::TempDir {
-  TempDir() : exsim_cli_test::TempDir("exsim_map_cli") {}
-};
+using exsim_cli_test::TempDir;
 
 TEST(MapCli, MapsListsEveryBundledMapInATable) {
   TempDir dir;
