@@ -55,7 +55,6 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign(n, 0);
   passage_.assign(n, 0);
-  rule_failed_.assign((n + 63) / 64, 0);
 
   const double rc = config.robot_radius_m / geometry.resolution;
   radius2_cells_ = static_cast<int>(std::floor(rc * rc + 1e-9));
@@ -108,7 +107,8 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
       if (states_[i] == CellState::Unknown && near_obstacles_[i] == 0)
-        passage_[i] = static_cast<std::uint8_t>((passage_[i] & kPassFrontier) | kPassThinCandidate);
+        passage_[i] = static_cast<std::uint8_t>((passage_[i] & (kPassFrontier | kPassRuleFailed)) |
+                                                kPassThinCandidate);
     }
   }
 }
@@ -429,19 +429,15 @@ bool KnowledgeMap::squareTest(int x, int y) const {
 
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   if (frontier_pos_[index] == kNoPos) return false;
-  std::uint64_t& word = rule_failed_[index >> 6];
-  const std::uint64_t bit = std::uint64_t{1} << (index & 63);
-  if (word & bit) return false;
-  // Both parts only turn false as cells become known, so a failure is final and cached.
+  if (passage_[index] & kPassRuleFailed) return false;
+  // Both parts only turn false as cells become known, so a failure is final and cached (in
+  // the passage byte, where the search reads it too).
   bool ok = !(config_.frontier.require_passable && near_obstacles_[index] != 0);
   if (ok && block_ > 0) {
     const Cell c = geometry_.cellAt(index);
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
-  if (!ok) {
-    word |= bit;
-    passage_[index] |= kPassRuleFailed;
-  }
+  if (!ok) passage_[index] |= kPassRuleFailed;
   return ok;
 }
 

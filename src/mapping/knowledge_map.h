@@ -106,7 +106,8 @@ class KnowledgeMap {
   /// where this = floor((robot_radius_m / resolution)^2 + 1e-9).
   int radiusSquaredCells() const { return radius2_cells_; }
   /// A frontier cell that passes the FrontierConfig rule. Remembers cells that fail (the rule
-  /// only ever turns true -> false), so it is not safe to call from two threads at once.
+  /// only ever turns true -> false) in their passage byte, so it is not safe to call from two
+  /// threads at once.
   bool isValidFrontier(std::size_t index) const;
   /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
   int unknownSquareSideCells() const { return square_; }
@@ -192,8 +193,6 @@ class KnowledgeMap {
     int x, y;
   };
   std::vector<Pending> pending_;
-  // One bit per cell: the rule already failed there (it never passes again).
-  mutable std::vector<std::uint64_t> rule_failed_;
 };
 
 }  // namespace exsim
