@@ -101,6 +101,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     return (wn << 6) + static_cast<std::size_t>(__builtin_ctzll(nonempty[wn]));
   };
   markBucket(0);
+  // Views that can classify a whole interior neighbourhood at once (KnowledgeMapView).
+  constexpr bool kHasMasks = requires(unsigned m) {
+    view.neighbourMasks(start, offset, m, m);
+  };
   std::size_t b = 0;  // bucket of distance 'cur'
   for (std::uint64_t cur = 0;;) {
     std::vector<std::uint32_t>& bucket = ws.bucket(b);
@@ -130,7 +134,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
       unsigned trav = 0;  // bit k: neighbour k traversable
-      if constexpr (requires(unsigned m) { view.neighbourMasks(c, offset, m, m); }) {
+      if constexpr (kHasMasks) {
         if (interior) {
           unsigned goal = 0;
           view.neighbourMasks(c, offset, trav, goal);
@@ -145,7 +149,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           }
         }
       }
-      if (!interior || !(requires(unsigned m) { view.neighbourMasks(c, offset, m, m); })) {
+      if (!kHasMasks || !interior) {
         bool inside[8];
         for (int k = 0; k < 8; ++k) {
           inside[k] =
