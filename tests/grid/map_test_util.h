@@ -15,28 +15,13 @@
 #include <vector>
 
 #include "grid/error.h"
+#include "support/temp_dir.h"
 
 namespace exsim::test {
 
-/// A fresh folder under the system temp dir, removed with its contents at destruction.
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "exsim_map_test_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  /// The path of 'name' inside the folder.
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
+/// The shared scratch directory (tests/support/temp_dir.h).
+struct TempDir : exsim_test::TempDir {
+  TempDir() : exsim_test::TempDir("exsim_map_test") {}
 };
 
 /// Writes 'bytes' to 'path' as is.
