@@ -26,7 +26,7 @@ void DijkstraWorkspace::begin(int width, int height) {
   x_lo_ = width, x_hi_ = -1, y_lo_ = height, y_hi_ = -1;
   stop_distance_ = kUnreachedDistance;
   unpopped_at_stop_.clear();
-  for (auto& b : buckets_) b.clear();
+  for (auto& b : buckets_) b.count = 0;
 }
 
 std::size_t DijkstraWorkspace::stopAt(std::uint32_t d) {
@@ -38,12 +38,13 @@ std::size_t DijkstraWorkspace::stopAt(std::uint32_t d) {
   for (std::size_t k = 0; k < kBucketCount; ++k) {
     auto& bucket = buckets_[(b0 + k) % kBucketCount];
     const std::uint64_t dk = std::uint64_t{d} + k;
-    for (const std::uint32_t i : bucket) {
+    for (std::size_t j = 0; j < bucket.count; ++j) {
+      const std::uint32_t i = bucket.cells[j];
       if (dist_[i] != dk) continue;
       ++queued;
       if (k == 0) unpopped_at_stop_.push_back(i);
     }
-    bucket.clear();
+    bucket.count = 0;
   }
   std::sort(unpopped_at_stop_.begin(), unpopped_at_stop_.end());
   return queued;

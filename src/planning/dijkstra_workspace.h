@@ -71,8 +71,23 @@ class DijkstraWorkspace {
   }
   /// Records the number of cells reached (settled + queued).
   void setReached(std::size_t n) { reached_ = n; }
+  /// One bucket of the queue: 'cells' is grown ahead (its size is the capacity) so the search
+  /// can store a candidate unconditionally and keep it by advancing 'count' by 0 or 1.
+  struct Bucket {
+    std::vector<std::uint32_t> cells;
+    std::size_t count = 0;
+    bool empty() const { return count == 0; }
+    /// Makes room for 'n' more entries.
+    void reserve(std::size_t n) {
+      if (count + n > cells.size()) cells.resize(std::max<std::size_t>(64, 2 * (count + n)));
+    }
+    void push(std::uint32_t c) {
+      reserve(1);
+      cells[count++] = c;
+    }
+  };
   /// Bucket number 'b' (0 <= b < kBucketCount); distance d lives in bucket d % kBucketCount.
-  std::vector<std::uint32_t>& bucket(std::size_t b) { return buckets_[b]; }
+  Bucket& bucket(std::size_t b) { return buckets_[b]; }
   /// Records that the search stopped while popping distance 'd': the live entries left in
   /// the buckets stay queued (those at exactly 'd' are remembered for mark()). Empties all
   /// buckets, keeping their capacity, and returns the number of queued cells.
@@ -92,8 +107,7 @@ class DijkstraWorkspace {
   // at exactly that distance that were still queued, sorted.
   std::uint32_t stop_distance_ = kUnreachedDistance;
   std::vector<std::uint32_t> unpopped_at_stop_;
-  std::vector<std::vector<std::uint32_t>> buckets_ =
-      std::vector<std::vector<std::uint32_t>>(kBucketCount);
+  std::vector<Bucket> buckets_ = std::vector<Bucket>(kBucketCount);
 };
 
 }  // namespace exsim

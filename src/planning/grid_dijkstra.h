@@ -64,7 +64,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
   int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
   dist[start] = 0;
-  ws.bucket(0).push_back(start);
+  ws.bucket(0).push(start);
   auto finish = [&](std::uint64_t stop_distance) {
     out.settled = settled;
     // Reached cells are neighbours of settled ones: the settled box grown by one holds them.
@@ -107,19 +107,18 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   };
   std::size_t b = 0;  // bucket of distance 'cur'
   for (std::uint64_t cur = 0;;) {
-    std::vector<std::uint32_t>& bucket = ws.bucket(b);
+    DijkstraWorkspace::Bucket& bucket = ws.bucket(b);
     // Every neighbour of a cell popped at 'cur' goes to one of two buckets: cur + O or cur + D.
     const std::size_t b_orth =
         b + kOrthogonalStepCost >= K ? b + kOrthogonalStepCost - K : b + kOrthogonalStepCost;
     const std::size_t b_diag =
         b + kDiagonalStepCost >= K ? b + kDiagonalStepCost - K : b + kDiagonalStepCost;
-    std::vector<std::uint32_t>& q_orth = ws.bucket(b_orth);
-    std::vector<std::uint32_t>& q_diag = ws.bucket(b_diag);
+    DijkstraWorkspace::Bucket& q_orth = ws.bucket(b_orth);
+    DijkstraWorkspace::Bucket& q_diag = ws.bucket(b_diag);
     const std::uint64_t d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
     const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
-    while (!bucket.empty()) {
-      const std::uint32_t c = bucket.back();
-      bucket.pop_back();
+    while (bucket.count != 0) {
+      const std::uint32_t c = bucket.cells[--bucket.count];
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
       ++settled;
@@ -178,6 +177,38 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       const unsigned o = trav & 15u;
       const unsigned corner_free = ((o & (o >> 1)) & 1u) | (((o >> 1) & (o >> 2)) & 1u) << 1 |
                                    (((o >> 2) & (o >> 3)) & 1u) << 2 | ((o & (o >> 3)) & 1u) << 3;
+      const unsigned diag = (trav >> 4) & corner_free;
+      if (interior && orth_fits && diag_fits) {
+        // Branch-free relaxation: whether a neighbour improves is data-dependent and poorly
+        // predicted, so store each candidate and keep it by advancing the count by 0 or 1.
+        // Interior cells have all 8 neighbours on the grid, so every load is in bounds.
+        q_orth.reserve(4);
+        q_diag.reserve(4);
+        const auto d_o = static_cast<std::uint32_t>(d_orth);
+        const auto d_d = static_cast<std::uint32_t>(d_diag);
+        std::uint32_t* const qo = q_orth.cells.data();
+        std::uint32_t* const qd = q_diag.cells.data();
+        std::size_t no = q_orth.count, nd = q_diag.count;
+        for (int k = 0; k < 4; ++k) {
+          const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
+          const std::uint32_t old = dist[n];
+          const bool better = ((o >> k) & 1u) != 0 && d_o < old;
+          dist[n] = better ? d_o : old;
+          qo[no] = n;
+          no += better ? 1 : 0;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[4 + k]);
+          const std::uint32_t old = dist[n];
+          const bool better = ((diag >> k) & 1u) != 0 && d_d < old;
+          dist[n] = better ? d_d : old;
+          qd[nd] = n;
+          nd += better ? 1 : 0;
+        }
+        q_orth.count = no;
+        q_diag.count = nd;
+        continue;
+      }
       for (unsigned m = o; m; m &= m - 1) {
         const auto n =
             static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[__builtin_ctz(m)]);
@@ -187,9 +218,9 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           continue;
         }
         dist[n] = static_cast<std::uint32_t>(d_orth);
-        q_orth.push_back(n);
+        q_orth.push(n);
       }
-      for (unsigned m = (trav >> 4) & corner_free; m; m &= m - 1) {
+      for (unsigned m = diag; m; m &= m - 1) {
         const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
                                                   offset[4 + __builtin_ctz(m)]);
         if (d_diag >= dist[n]) continue;
@@ -198,7 +229,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           continue;
         }
         dist[n] = static_cast<std::uint32_t>(d_diag);
-        q_diag.push_back(n);
+        q_diag.push(n);
       }
     }
     clearBucket(b);
