@@ -441,6 +441,16 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   return ok;
 }
 
+bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
+  if (hint != nullptr && *hint < passage_.size() && isValidFrontier(*hint)) return true;
+  for (const std::uint32_t i : frontier_) {
+    if (!isValidFrontier(i)) continue;
+    if (hint != nullptr) *hint = i;
+    return true;
+  }
+  return false;
+}
+
 int KnowledgeMap::unknownInBlock(int bx, int by) const {
   if (block_ == 0 || bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_) return 0;
   return static_cast<int>(block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx]);

@@ -109,6 +109,10 @@ class KnowledgeMap {
   /// only ever turns true -> false) in their passage byte, so it is not safe to call from two
   /// threads at once.
   bool isValidFrontier(std::size_t index) const;
+  /// True if some frontier cell is valid. '*hint' (if given) is tried first and receives the
+  /// valid cell found, so repeated calls are O(1) while that cell stays valid; failures are
+  /// cached as in isValidFrontier, so a full pass costs one rule test per new frontier cell.
+  bool anyValidFrontier(std::uint32_t* hint = nullptr) const;
   /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
   int unknownSquareSideCells() const { return square_; }
   /// Side of the grid-aligned blocks whose unknown cells are counted: B for the aligned-block

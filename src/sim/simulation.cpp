@@ -187,7 +187,16 @@ void Simulation::plan(ReplanReason reason) {
   ++metrics_.replans;
   ++metrics_.replans_by_reason[static_cast<std::size_t>(reason)];
   const GridGeometry& g = knowledge_.geometry();
-  last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search);
+  if (knowledge_.anyValidFrontier(&valid_frontier_hint_)) {
+    last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search);
+  } else {
+    // No valid frontier anywhere: the search would settle the whole component (the largest
+    // searches of a run, at its end) only to find none. Same outcome, without the search.
+    last_plan_ = FrontierSearchResult{};
+    last_plan_.status = FrontierSearchStatus::NoReachableFrontier;
+    last_plan_.robot_cell = last_plan_.start = g.toCell(pose_.x, pose_.y);
+    search_.begin(g.width, g.height);  // no stale field for the viewer
+  }
   const FrontierSearchResult& r = last_plan_;
   metrics_.planning_cells_settled += static_cast<std::int64_t>(r.cells_settled);
   has_goal_ = false;

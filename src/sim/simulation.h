@@ -103,6 +103,8 @@ class Simulation {
   KnowledgeMap knowledge_;
   DijkstraWorkspace search_;
   FrontierSearchResult last_plan_;
+  // A valid frontier cell seen last time, tried first by anyValidFrontier().
+  std::uint32_t valid_frontier_hint_ = 0xFFFFFFFFu;
   PathFollower follower_;
 
   RunStatus status_ = RunStatus::Running;

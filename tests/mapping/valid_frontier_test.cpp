@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ TEST_P(ValidFrontierRule, ClosedRoomOneRevolutionLeavesNone) {
     EXPECT_TRUE(valid.empty()) << "pose " << p.x << "," << p.y << ": " << valid.size()
                                << " valid frontier cells";
     EXPECT_TRUE(validFrontierRegions(map).empty());
+    std::uint32_t hint = 0;  // a cell that is no frontier at all
+    EXPECT_FALSE(map.anyValidFrontier(&hint));
+    EXPECT_FALSE(map.anyValidFrontier());
   }
 }
 
@@ -86,6 +90,11 @@ TEST_P(ValidFrontierRule, DoorwayLeavesValidFrontiersOnlyThroughIt) {
     const auto valid = validFrontierCells(map);
     EXPECT_FALSE(valid.empty()) << "pose " << p.x << "," << p.y;
     EXPECT_FALSE(validFrontierRegions(map).empty());
+    // The quick test agrees, and its hint names a valid cell, tried first next time.
+    std::uint32_t hint = 0xFFFFFFFFu;
+    EXPECT_TRUE(map.anyValidFrontier(&hint));
+    EXPECT_TRUE(std::find(valid.begin(), valid.end(), hint) != valid.end());
+    EXPECT_TRUE(map.anyValidFrontier(&hint));
     // "At the doorway": within one robot radius (0.35 m) of the opening, the segment
     // x = 6.1, y in [1.6, 2.6]; "beyond": past the room's east wall face, x >= 6.1.
     int inside = 0;
