@@ -217,40 +217,30 @@ inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
 }
 
 void KnowledgeMap::stampObstacle(int x, int y) {
-  // Exact C-space: every cell within the disc gets one more nearby obstacle. Work ~ r^2 per
-  // newly seen obstacle, and obstacles are never removed, so a counter is enough.
+  // Exact C-space: every cell within the disc has an obstacle nearby. Obstacles are never
+  // removed, so a flag is enough, and a row of the disc that is flagged throughout already
+  // (most of them: a wall's cells are seen one after another) is only read.
   const int w = geometry_.width;
   const int h = geometry_.height;
   const CellState* s = states_.data().data();
-  std::uint16_t* c = near_obstacles_.data();
+  std::uint8_t* c = near_obstacles_.data();
   bool blocked = false;
   for (const Span& sp : disc_) {
     const int yy = y + sp.dy;
     if (yy < 0 || yy >= h) continue;
     const int x0 = std::max(0, x - sp.half);
     const int x1 = std::min(w - 1, x + sp.half);
-    std::uint16_t* row = c + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    std::uint8_t* row = c + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    bool any_clear = false;  // vectorises
+    for (int xx = x0; xx <= x1; ++xx) any_clear |= row[xx] == 0;
+    if (!any_clear) continue;
     const CellState* srow = s + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
-    // Only a cell with no obstacle near it yet can be traversable, so the states are read only
-    // where a counter is 0 (rare once an area's obstacles are known); the two counter loops
-    // vectorise.
-    if (!blocked) {
-      bool any_zero = false;
-      for (int xx = x0; xx <= x1; ++xx) any_zero |= row[xx] == 0;
-      if (any_zero) {
-        for (int xx = x0; xx <= x1; ++xx) {
-          if (row[xx] == 0 && srow[xx] == CellState::Free) {
-            blocked = true;
-            break;
-          }
-        }
-      }
-    }
     std::uint8_t* prow =
         passage_.data() + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
     for (int xx = x0; xx <= x1; ++xx) {
-      const std::uint16_t v = row[xx];
-      row[xx] = static_cast<std::uint16_t>(v == 0xFFFF ? v : v + 1);
+      // Only a cell with no obstacle near it yet can be traversable.
+      blocked |= row[xx] == 0 && srow[xx] == CellState::Free;
+      row[xx] = 1;
       // An obstacle within the radius: neither traversable nor thin any more.
       prow[xx] &= kPassFrontier | kPassRuleFailed;
     }
@@ -422,9 +412,26 @@ bool KnowledgeMap::squareTest(int x, int y) const {
         }
       }
     }
-    if (ok) return true;
+    if (ok) {
+      SquarePass& memo = square_pass_[static_cast<std::size_t>(y * w + x) % kSquarePassSlots];
+      memo.index = static_cast<std::uint32_t>(y * w + x);
+      memo.bx0 = static_cast<std::uint16_t>(block_of_x_[x_lo]);
+      memo.bx1 = static_cast<std::uint16_t>(block_of_x_[x_hi]);
+      memo.by0 = static_cast<std::uint16_t>(block_row_of_y_[y_lo]);
+      memo.by1 = static_cast<std::uint16_t>(block_row_of_y_[y_hi]);
+      memo.unknown_total = unknownInBlocks(memo.bx0, memo.bx1, memo.by0, memo.by1);
+      return true;
+    }
   }
   return false;
+}
+
+std::uint32_t KnowledgeMap::unknownInBlocks(int bx0, int bx1, int by0, int by1) const {
+  std::uint32_t total = 0;
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx)
+      total += block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx];
+  return total;
 }
 
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
@@ -434,6 +441,10 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   // the passage byte, where the search reads it too).
   bool ok = !(config_.frontier.require_passable && near_obstacles_[index] != 0);
   if (ok && block_ > 0) {
+    const SquarePass& memo = square_pass_[index % kSquarePassSlots];
+    if (config_.frontier.exact_unknown_square && memo.index == index &&
+        unknownInBlocks(memo.bx0, memo.bx1, memo.by0, memo.by1) == memo.unknown_total)
+      return true;
     const Cell c = geometry_.cellAt(index);
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }

@@ -100,8 +100,8 @@ class KnowledgeMap {
   static constexpr std::uint8_t kPassRuleFailed = 8;
   /// passage() computed from scratch (for tests and validation builds).
   std::uint8_t recomputePassage(std::size_t index) const;
-  /// Number of known occupied cells within the robot radius of 'index' (saturates at 65535).
-  int obstaclesWithinRadius(std::size_t index) const { return near_obstacles_[index]; }
+  /// True if a known occupied cell lies within the robot radius of 'index'.
+  bool obstacleWithinRadius(std::size_t index) const { return near_obstacles_[index] != 0; }
   /// Robot disc in cells: cell (x+dx, y+dy) is within the radius iff dx*dx + dy*dy <= this,
   /// where this = floor((robot_radius_m / resolution)^2 + 1e-9).
   int radiusSquaredCells() const { return radius2_cells_; }
@@ -171,9 +171,21 @@ class KnowledgeMap {
   std::vector<std::uint32_t> frontier_pos_;
   std::vector<std::uint32_t> frontier_;
   // Known occupied cells within the robot disc of each cell (saturating).
-  std::vector<std::uint16_t> near_obstacles_;
+  std::vector<std::uint8_t> near_obstacles_;  // 1: a known obstacle within the radius
   // See passage(); isValidFrontier() records failures in it.
   mutable std::vector<std::uint8_t> passage_;
+  // Cells that passed the exact square test, with the unknown-cell total of the blocks
+  // covering the passing square then: while that total is unchanged (counts only fall), no
+  // cell of the square became known, so the cell still passes without a rescan. The search
+  // and the goal checks ask about the same valid cells again and again.
+  struct SquarePass {
+    std::uint32_t index = 0xFFFFFFFFu;
+    std::uint32_t unknown_total = 0;
+    std::uint16_t bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
+  };
+  static constexpr std::size_t kSquarePassSlots = 64;
+  mutable SquarePass square_pass_[kSquarePassSlots];
+  std::uint32_t unknownInBlocks(int bx0, int bx1, int by0, int by1) const;
   // A block has just stopped being fully unknown: its unknown cells become thin candidates.
   void openBlock(std::uint32_t bx, std::uint32_t by);
   void countKnownInBlock(int x, int y);

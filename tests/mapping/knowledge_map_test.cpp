@@ -212,14 +212,15 @@ TEST(KnowledgeMapCSpace, DiscIsCellCentreDistance) {
   EXPECT_TRUE(k.isTraversable(g.index({14, 10})));
   EXPECT_TRUE(k.isTraversable(g.index({13, 11})));
   EXPECT_TRUE(k.isTraversable(g.index({12, 13})));
-  EXPECT_EQ(k.obstaclesWithinRadius(g.index({12, 12})), 1);
+  EXPECT_TRUE(k.obstacleWithinRadius(g.index({12, 12})));
+  EXPECT_FALSE(k.obstacleWithinRadius(g.index({14, 10})));
   EXPECT_EQ(k.freeCount(), 398u);
   EXPECT_EQ(k.occupiedCount(), 1u);
   // (10,11) unknown -> occupied: (10,14) was traversable and is not any more.
   EXPECT_TRUE(k.markOccupied(g.index({10, 11})));
   EXPECT_EQ(k.blockedVersion(), v0 + 2);
   EXPECT_FALSE(k.isTraversable(g.index({10, 14})));
-  EXPECT_EQ(k.obstaclesWithinRadius(g.index({10, 12})), 2);
+  EXPECT_TRUE(k.obstacleWithinRadius(g.index({10, 14})));
 }
 
 TEST(KnowledgeMapCSpace, NearestTraversable) {
