@@ -61,6 +61,8 @@ void plan(const PlanArgs& a) {
 
   FrontierSearchConfig fc;
   fc.cross_thin_unknown = !a.known_free_only;
+  // The paper's breadth-first filling as it is (Fig. 2), not the simulation's bounded search.
+  fc.bounded_search = false;
   SmoothingConfig smoothing;
   DijkstraWorkspace ws;
   const auto t0 = std::chrono::steady_clock::now();

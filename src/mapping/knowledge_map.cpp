@@ -55,6 +55,11 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign(n, 0);
   passage_.assign(n, 0);
+  candidate_blocks_x_ = (geometry.width + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
+  candidate_blocks_y_ = (geometry.height + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
+  candidate_count_.assign(
+      static_cast<std::size_t>(candidate_blocks_x_) * static_cast<std::size_t>(candidate_blocks_y_),
+      0);
 
   const double rc = config.robot_radius_m / geometry.resolution;
   radius2_cells_ = static_cast<int>(std::floor(rc * rc + 1e-9));
@@ -111,6 +116,10 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
                                                 kPassThinCandidate);
     }
   }
+  // The block no longer makes the squares around it fully unknown: frontier cells within a
+  // square side of it may fail the rule now.
+  const int reach = std::max(square_, block_);
+  rejectQuicklyIn(x0 - reach, x1 - 1 + reach, y0 - reach, y1 - 1 + reach);
 }
 
 inline void KnowledgeMap::countKnownInBlock(int x, int y) {
@@ -132,13 +141,53 @@ std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   return static_cast<std::uint8_t>(swept ? p | kPassThinCandidate : p);
 }
 
-void KnowledgeMap::addFrontier(std::uint32_t i) {
+void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
+  // A cell becomes a frontier cell once (when a neighbour becomes free), never rejected yet.
   passage_[i] |= kPassFrontier;
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
+  ++candidateCount(x, y);
+  // Most new frontier cells are slivers beside a beam in swept space: reject them at once,
+  // so that the candidate counts stay near the valid frontier.
+  if (rejectedQuickly(i, x, y)) reject(i, x, y);
 }
 
-void KnowledgeMap::removeFrontier(std::uint32_t i) {
+void KnowledgeMap::reject(std::size_t i, int x, int y) {
+  passage_[i] |= kPassRuleFailed;
+  --candidateCount(x, y);
+}
+
+bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
+  if (config_.frontier.require_passable && near_obstacles_[i] != 0) return true;
+  if (block_ == 0) return false;
+  if (!config_.frontier.exact_unknown_square) return !blockTest(x, y);
+  const int b = square_, w = geometry_.width, h = geometry_.height;
+  for (int q = 0; q < 4; ++q) {
+    const int x_lo = (q & 1) ? x - b + 1 : x, y_lo = (q & 2) ? y - b + 1 : y;
+    if (x_lo < 0 || y_lo < 0 || x_lo + b - 1 >= w || y_lo + b - 1 >= h) continue;
+    if (anyFullBlock(x_lo, x_lo + b - 1, y_lo, y_lo + b - 1)) return false;
+  }
+  return true;
+}
+
+void KnowledgeMap::rejectQuicklyIn(int x0, int x1, int y0, int y1) {
+  x0 = std::max(0, x0), y0 = std::max(0, y0);
+  x1 = std::min(geometry_.width - 1, x1), y1 = std::min(geometry_.height - 1, y1);
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* row = passage_.data() + static_cast<std::size_t>(y) * w;
+    for (int x = x0; x <= x1; ++x) {
+      if ((row[x] & (kPassFrontier | kPassRuleFailed)) != kPassFrontier) continue;
+      const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+      if (rejectedQuickly(i, x, y)) reject(i, x, y);
+    }
+  }
+}
+
+void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
+  if (!(passage_[i] & kPassRuleFailed)) --candidateCount(x, y);
+  // The rule-failed bit only means something for frontier cells.
+  passage_[i] &= static_cast<std::uint8_t>(~kPassRuleFailed);
   // Swap with the last entry: O(1), and the vector stays dense.
   const std::uint32_t p = frontier_pos_[i];
   const std::uint32_t last = frontier_.back();
@@ -153,25 +202,26 @@ inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   states_[i] = CellState::Free;
   ++free_count_;
   // Free cells are never frontier cells (fixFrontierAround removes it from the set next).
-  passage_[i] = near_obstacles_[i] == 0 ? kPassTraversable : 0;
-  if (frontier_pos_[i] != kNoPos) passage_[i] |= kPassFrontier;
+  // The frontier bits stay until fixFrontierAround removes the cell from the set.
+  passage_[i] = static_cast<std::uint8_t>((near_obstacles_[i] == 0 ? kPassTraversable : 0) |
+                                          (passage_[i] & (kPassFrontier | kPassRuleFailed)));
   if (block_ > 0) countKnownInBlock(x, y);
 }
 
 inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
   const CellState* s = states_.data().data();
-  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
+  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i), x, y);
   // A new free cell makes its unknown 4-neighbours frontier cells; nothing else changes.
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
-  auto touch = [&](std::size_t j) {
+  auto touch = [&](std::size_t j, int jx, int jy) {
     if (s[j] == CellState::Unknown && frontier_pos_[j] == kNoPos) {
-      addFrontier(static_cast<std::uint32_t>(j));
+      addFrontier(static_cast<std::uint32_t>(j), jx, jy);
     }
   };
-  if (x > 0) touch(i - 1);
-  if (x + 1 < geometry_.width) touch(i + 1);
-  if (y > 0) touch(i - w);
-  if (y + 1 < geometry_.height) touch(i + w);
+  if (x > 0) touch(i - 1, x - 1, y);
+  if (x + 1 < geometry_.width) touch(i + 1, x + 1, y);
+  if (y > 0) touch(i - w, x, y - 1);
+  if (y + 1 < geometry_.height) touch(i + w, x, y + 1);
 }
 
 void KnowledgeMap::flushFree() {
@@ -210,7 +260,7 @@ void KnowledgeMap::flushFree() {
 inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
   states_[i] = CellState::Occupied;
   ++occupied_count_;
-  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i));
+  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i), x, y);
   passage_[i] = 0;
   if (block_ > 0) countKnownInBlock(x, y);
   stampObstacle(x, y);
@@ -224,6 +274,7 @@ void KnowledgeMap::stampObstacle(int x, int y) {
   const int h = geometry_.height;
   const CellState* s = states_.data().data();
   std::uint8_t* c = near_obstacles_.data();
+  const bool pass_rule = config_.frontier.require_passable;
   bool blocked = false;
   for (const Span& sp : disc_) {
     const int yy = y + sp.dy;
@@ -240,6 +291,12 @@ void KnowledgeMap::stampObstacle(int x, int y) {
     for (int xx = x0; xx <= x1; ++xx) {
       // Only a cell with no obstacle near it yet can be traversable.
       blocked |= row[xx] == 0 && srow[xx] == CellState::Free;
+      // A frontier cell with an obstacle this near fails the passable part of the rule.
+      if (row[xx] == 0 && pass_rule &&
+          (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
+        reject(static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
+                   static_cast<std::size_t>(xx),
+               xx, yy);
       row[xx] = 1;
       // An obstacle within the radius: neither traversable nor thin any more.
       prow[xx] &= kPassFrontier | kPassRuleFailed;
@@ -448,7 +505,12 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
     const Cell c = geometry_.cellAt(index);
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
-  if (!ok) passage_[index] |= kPassRuleFailed;
+  if (!ok) {
+    passage_[index] |= kPassRuleFailed;
+    const Cell c = geometry_.cellAt(index);
+    --candidate_count_[static_cast<std::size_t>(c.y >> kCandidateBlockShift) * candidate_blocks_x_ +
+                       static_cast<std::size_t>(c.x >> kCandidateBlockShift)];
+  }
   return ok;
 }
 
@@ -465,6 +527,18 @@ bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
 int KnowledgeMap::unknownInBlock(int bx, int by) const {
   if (block_ == 0 || bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_) return 0;
   return static_cast<int>(block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx]);
+}
+
+int KnowledgeMap::recountCandidatesInBlock(int bx, int by) const {
+  const int side = 1 << kCandidateBlockShift;
+  int n = 0;
+  for (int y = by * side; y < std::min(geometry_.height, (by + 1) * side); ++y) {
+    for (int x = bx * side; x < std::min(geometry_.width, (bx + 1) * side); ++x) {
+      const std::size_t i = geometry_.index({x, y});
+      n += isFrontier(i) && !(passage_[i] & kPassRuleFailed) ? 1 : 0;
+    }
+  }
+  return n;
 }
 
 int KnowledgeMap::recountUnknownInBlock(int bx, int by) const {

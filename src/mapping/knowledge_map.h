@@ -113,6 +113,20 @@ class KnowledgeMap {
   /// valid cell found, so repeated calls are O(1) while that cell stays valid; failures are
   /// cached as in isValidFrontier, so a full pass costs one rule test per new frontier cell.
   bool anyValidFrontier(std::uint32_t* hint = nullptr) const;
+  /// Frontier cells are also counted per candidate block of 2^kCandidateBlockShift cells a
+  /// side: those the valid-frontier rule has not rejected yet (a superset of the valid ones),
+  /// so a search can bound its distance to the nearest valid frontier from below.
+  static constexpr int kCandidateBlockShift = 4;
+  /// Number of candidate blocks along x.
+  int candidateBlocksX() const { return candidate_blocks_x_; }
+  /// Number of candidate blocks along y.
+  int candidateBlocksY() const { return candidate_blocks_y_; }
+  /// Frontier cells in candidate block (bx, by) not rejected by the valid-frontier rule yet.
+  int candidatesInBlock(int bx, int by) const {
+    return candidate_count_[static_cast<std::size_t>(by) * candidate_blocks_x_ + bx];
+  }
+  /// candidatesInBlock counted from scratch (for tests).
+  int recountCandidatesInBlock(int bx, int by) const;
   /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
   int unknownSquareSideCells() const { return square_; }
   /// Side of the grid-aligned blocks whose unknown cells are counted: B for the aligned-block
@@ -157,12 +171,23 @@ class KnowledgeMap {
   void fixFrontierAround(std::size_t i, int x, int y);
   void flushFree();
   void setOccupied(std::size_t i, int x, int y);
-  void addFrontier(std::uint32_t i);
-  void removeFrontier(std::uint32_t i);
+  void addFrontier(std::uint32_t i, int x, int y);
+  void removeFrontier(std::uint32_t i, int x, int y);
+  std::uint16_t& candidateCount(int x, int y) {
+    return candidate_count_[static_cast<std::size_t>(y >> kCandidateBlockShift) *
+                                candidate_blocks_x_ +
+                            static_cast<std::size_t>(x >> kCandidateBlockShift)];
+  }
   void stampObstacle(int x, int y);
   bool blockTest(int x, int y) const;
   bool squareTest(int x, int y) const;
   bool anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const;
+  // The rule's cheap part fails for frontier cell (x, y): a final rejection.
+  bool rejectedQuickly(std::size_t i, int x, int y) const;
+  // Marks the rule failure of a candidate frontier cell.
+  void reject(std::size_t i, int x, int y);
+  // Rejects the candidates in [x0, x1] x [y0, y1] that the cheap part of the rule fails.
+  void rejectQuicklyIn(int x0, int x1, int y0, int y1);
 
   GridGeometry geometry_;
   MappingConfig config_;
@@ -170,6 +195,9 @@ class KnowledgeMap {
   // Position of each frontier cell in frontier_, kNoPos otherwise.
   std::vector<std::uint32_t> frontier_pos_;
   std::vector<std::uint32_t> frontier_;
+  // See candidatesInBlock(); isValidFrontier() decrements when it rejects a cell.
+  mutable std::vector<std::uint16_t> candidate_count_;
+  int candidate_blocks_x_ = 0, candidate_blocks_y_ = 0;
   // Known occupied cells within the robot disc of each cell (saturating).
   std::vector<std::uint8_t> near_obstacles_;  // 1: a known obstacle within the radius
   // See passage(); isValidFrontier() records failures in it.

@@ -93,6 +93,10 @@ class DijkstraWorkspace {
   /// buckets, keeping their capacity, and returns the number of queued cells.
   std::size_t stopAt(std::uint32_t d);
 
+  /// Scratch for the caller's per-block goal-distance bounds (see closestFrontier), kept here
+  /// so that repeated searches reuse its memory.
+  std::vector<std::uint32_t>& goalBounds() { return goal_bounds_; }
+
   /// Number of circular buckets: one more than the largest step cost, so live entries
   /// (distances in [cur, cur + kDiagonalStepCost]) never share a bucket with another distance.
   static constexpr std::size_t kBucketCount = kDiagonalStepCost + 1;
@@ -108,6 +112,7 @@ class DijkstraWorkspace {
   std::uint32_t stop_distance_ = kUnreachedDistance;
   std::vector<std::uint32_t> unpopped_at_stop_;
   std::vector<Bucket> buckets_ = std::vector<Bucket>(kBucketCount);
+  std::vector<std::uint32_t> goal_bounds_;
 };
 
 }  // namespace exsim

@@ -45,6 +45,19 @@ struct FrontierSearchConfig {
   /// frontier is a region of cells, and the one next to the goal is often explored while its
   /// neighbours are not. 0 = that single cell. [Limit: >= 0] [Units: m]
   double goal_region_m = 0.35;
+  /// Bounded search: skip cells whose distance plus a lower bound of their distance to any
+  /// frontier cell the rule has not rejected exceeds a bound, raised until a goal is found
+  /// (then the plain search). The goal distance is the same as without it (ties may pick
+  /// another goal); the search settles far fewer cells. false = the paper's search as is.
+  bool bounded_search = true;
+};
+
+/// Where the previous search from nearby ended: its start and goal distance bound the next
+/// search's first attempt.
+struct FrontierSearchHint {
+  Cell start;
+  /// Goal distance of that search. [Units: cells]
+  double distance_cells = 0.0;
 };
 
 /// Why a search ended.
@@ -87,6 +100,8 @@ struct FrontierSearchResult {
   std::size_t cells_queued = 0;
   /// True if some distance exceeded the integer range (about 1.8 million cells) and was cut.
   bool distance_overflow = false;
+  /// Cells a bounded search ruled out in its last attempt (see bounded_search).
+  std::size_t cells_beyond_bound = 0;
 };
 
 /// The search on any view (see grid_dijkstra.h) with a nearestTraversable(Cell, int) method:
@@ -120,6 +135,7 @@ FrontierSearchResult closestGoal(const View& view, Cell robot_cell, int start_se
   r.cells_settled = o.settled;
   r.cells_queued = o.queued;
   r.distance_overflow = o.distance_overflow;
+  r.cells_beyond_bound = o.beyond_bound;
   if (!o.found) {
     r.status = FrontierSearchStatus::NoReachableFrontier;
     return r;
@@ -163,6 +179,19 @@ struct KnowledgeMapView {
   int height() const { return map->geometry().height; }
   bool traversable(std::size_t i, int /*x*/, int /*y*/) const {
     return plannerTraversable(*map, i, cross_thin_unknown);
+  }
+  /// Optional bound (see FrontierSearchConfig::bounded_search): per candidate block, a lower
+  /// bound of the scaled distance from any of its cells to a goal; cells with distance +
+  /// bound > limit are not expanded.
+  const std::uint32_t* goal_bounds = nullptr;
+  int goal_bounds_stride = 0;
+  std::uint64_t limit = 0;
+  bool beyondBound(int x, int y, std::uint64_t d) const {
+    return goal_bounds != nullptr &&
+           d + goal_bounds[static_cast<std::size_t>(y >> KnowledgeMap::kCandidateBlockShift) *
+                               static_cast<std::size_t>(goal_bounds_stride) +
+                           static_cast<std::size_t>(x >> KnowledgeMap::kCandidateBlockShift)] >
+               limit;
   }
   bool goal(std::size_t i) const {
     const std::uint8_t p = map->passage(i);
@@ -235,9 +264,17 @@ struct KnowledgeMapView {
 };
 
 /// BFFPQ: the closest valid frontier from the robot at 'robot_cell' over the map's C-space.
+/// With config.bounded_search, the first attempt's bound comes from 'hint' (the previous
+/// search, if given) or from the lower bound at the start; cells_settled counts all attempts.
 FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
-                                     DijkstraWorkspace& ws,
-                                     const FrontierSearchConfig& config = {});
+                                     DijkstraWorkspace& ws, const FrontierSearchConfig& config = {},
+                                     const FrontierSearchHint* hint = nullptr);
+
+/// Fills 'out' (row-major, candidate blocks of 'map') with a lower bound of the scaled
+/// distance (kStepCostPerCell per cell) from any cell of each block to any goal, i.e. any
+/// cell next to a frontier cell the valid-frontier rule has not rejected; kUnreachedDistance
+/// for every block if there is no such frontier cell.
+void goalDistanceLowerBounds(const KnowledgeMap& map, std::vector<std::uint32_t>& out);
 
 /// Adds "planning.*" parameters for 'config' to 'out'.
 void describeParameters(FrontierSearchConfig& config, ParameterList& out);

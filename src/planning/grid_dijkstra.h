@@ -32,6 +32,8 @@ struct GridSearchOutcome {
   std::size_t queued = 0;
   /// True if some distance would have exceeded kMaxScaledDistance (those cells were skipped).
   bool distance_overflow = false;
+  /// Cells a bounded view ruled out (popped, not expanded); 0 means the search was exhaustive.
+  std::size_t beyond_bound = 0;
 };
 
 /// The 8 grid directions in a fixed order: E, N, W, S, NE, NW, SW, SE.
@@ -105,6 +107,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   constexpr bool kHasMasks = requires(unsigned m) {
     view.neighbourMasks(start, offset, m, m);
   };
+  // Views that bound the search (KnowledgeMapView with goal bounds).
+  constexpr bool kHasBound = requires(std::uint64_t d) {
+    view.beyondBound(x_lo, y_lo, d);
+  };
   std::size_t b = 0;  // bucket of distance 'cur'
   for (std::uint64_t cur = 0;;) {
     DijkstraWorkspace::Bucket& bucket = ws.bucket(b);
@@ -121,7 +127,6 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       const std::uint32_t c = bucket.cells[--bucket.count];
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
-      ++settled;
 
       // c / w by a multiplication (exact after the correction): no division per cell.
       int y = static_cast<int>(static_cast<double>(c) * inv_w);
@@ -129,6 +134,14 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       if (static_cast<std::int64_t>(y + 1) * w <= static_cast<std::int64_t>(c)) ++y;
       const int x =
           static_cast<int>(c - static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(w));
+      // A bounded search does not expand cells too far from every goal (they stay queued).
+      if constexpr (kHasBound) {
+        if (view.beyondBound(x, y, cur)) {
+          ++out.beyond_bound;
+          continue;
+        }
+      }
+      ++settled;
       x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;

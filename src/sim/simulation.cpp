@@ -188,7 +188,11 @@ void Simulation::plan(ReplanReason reason) {
   ++metrics_.replans_by_reason[static_cast<std::size_t>(reason)];
   const GridGeometry& g = knowledge_.geometry();
   if (knowledge_.anyValidFrontier(&valid_frontier_hint_)) {
-    last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search);
+    // The previous goal distance bounds the first attempt of the search.
+    const bool had_goal = last_plan_.found;
+    const FrontierSearchHint hint{last_plan_.start, last_plan_.distance_m / g.resolution};
+    last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search,
+                                 had_goal ? &hint : nullptr);
   } else {
     // No valid frontier anywhere: the search would settle the whole component (the largest
     // searches of a run, at its end) only to find none. Same outcome, without the search.

@@ -102,7 +102,16 @@ void expectConsistent(const KnowledgeMap& m) {
   for (int by = 0; by < m.blocksY(); ++by)
     for (int bx = 0; bx < m.blocksX(); ++bx)
       ASSERT_EQ(m.unknownInBlock(bx, by), m.recountUnknownInBlock(bx, by));
+  auto expectCandidateCounts = [&m] {
+    for (int by = 0; by < m.candidateBlocksY(); ++by)
+      for (int bx = 0; bx < m.candidateBlocksX(); ++bx)
+        ASSERT_EQ(m.candidatesInBlock(bx, by), m.recountCandidatesInBlock(bx, by))
+            << "candidate block " << bx << "," << by;
+  };
+  expectCandidateCounts();
   for (std::uint32_t f : inc) ASSERT_EQ(m.isValidFrontier(f), referenceValid(m, f)) << "cell " << f;
+  // Asking rejects cells: the counts follow, and every valid cell is still a candidate.
+  expectCandidateCounts();
   std::size_t nf = 0, no = 0;
   for (std::size_t i = 0; i < m.states().size(); ++i) {
     nf += m.state(i) == CellState::Free;

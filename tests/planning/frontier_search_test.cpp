@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "mapping/knowledge_map.h"
 #include "planning/frontier_planner.h"
+#include "planning/grid_dijkstra.h"
 #include "sensor/scanner.h"
 
 namespace exsim {
@@ -211,6 +213,107 @@ TEST(ClosestFrontier, RoomWithDoorwayLeadsOutThroughIt) {
   }
   EXPECT_TRUE(through_door);
   EXPECT_GT(r.distance_m, 1.5);
+}
+
+}  // namespace
+}  // namespace exsim
+
+namespace exsim {
+namespace {
+
+// Bounded search (FrontierSearchConfig::bounded_search) against the paper's plain search on
+// maps scanned from a few poses among random boxes: the same status and goal distance, and a
+// legal path of that length, whatever the hint (none, too small, right, far too large).
+TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
+  std::mt19937_64 rng(777);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  };
+  const RotatingScanner scanner(scannerPreset("vz400"));
+  int compared = 0, found = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const GridGeometry g = geom(260, 260, 0.02);
+    TruthMap truth(g, CellState::Free);
+    for (int x = 0; x < g.width; ++x)
+      truth.at({x, 0}) = truth.at({x, g.height - 1}) = CellState::Occupied;
+    for (int y = 0; y < g.height; ++y)
+      truth.at({0, y}) = truth.at({g.width - 1, y}) = CellState::Occupied;
+    for (int k = 0; k < 14; ++k) {
+      const int x0 = static_cast<int>(uniform(10, 240)), y0 = static_cast<int>(uniform(10, 240));
+      const int sx = static_cast<int>(uniform(3, 40)), sy = static_cast<int>(uniform(3, 40));
+      for (int y = y0; y < std::min(g.height - 1, y0 + sy); ++y)
+        for (int x = x0; x < std::min(g.width - 1, x0 + sx); ++x)
+          truth.at({x, y}) = CellState::Occupied;
+    }
+    MappingConfig mc;
+    mc.robot_radius_m = 0.1 + 0.05 * trial;
+    mc.frontier.min_unknown_block_m = 0.2 + 0.05 * trial;
+    mc.frontier.exact_unknown_square = trial != 3;
+    KnowledgeMap map(g, mc);
+    BeamTrace trace;
+    for (int pose = 0; pose < 3; ++pose) {
+      const Pose2 p{uniform(0.5, 4.7), uniform(0.5, 4.7), uniform(0.0, 6.28)};
+      if (truth.at(g.toCell(p.x, p.y)) != CellState::Free) continue;
+      for (int k = 0; k < scanner.beamsPerRevolution() / (pose + 1); ++k)
+        if (scanner.fire(k, truth, p, trace)) map.applyBeam(trace);
+    }
+    DijkstraWorkspace ws;
+    FrontierSearchConfig plain_cfg;
+    plain_cfg.bounded_search = false;
+    for (int q = 0; q < 120; ++q) {
+      const Cell start{static_cast<int>(uniform(1, 259)), static_cast<int>(uniform(1, 259))};
+      if (!map.isTraversable(g.index(start))) continue;
+      const FrontierSearchResult plain = closestFrontier(map, start, ws, plain_cfg);
+      const double d_cells = plain.distance_m / g.resolution;
+      const FrontierSearchHint hints[] = {{start, 0.0}, {start, d_cells}, {{1, 1}, 10.0 * d_cells}};
+      for (int h = -1; h < 3; ++h) {
+        const FrontierSearchResult r =
+            closestFrontier(map, start, ws, FrontierSearchConfig{}, h < 0 ? nullptr : &hints[h]);
+        ++compared;
+        ASSERT_EQ(r.status, plain.status)
+            << "trial " << trial << " start " << start.x << "," << start.y << " hint " << h;
+        if (!plain.found) continue;
+        ++found;
+        EXPECT_DOUBLE_EQ(r.distance_m, plain.distance_m) << "trial " << trial << " hint " << h;
+        EXPECT_NEAR(gridPathLengthCells(r.path) * g.resolution, r.distance_m, 1e-6);
+        ASSERT_FALSE(r.path.empty());
+        EXPECT_EQ(r.path.front(), start);
+        EXPECT_EQ(r.path.back(), r.goal);
+        for (const Cell& c : r.path) EXPECT_TRUE(plannerTraversable(map, g.index(c), true));
+        EXPECT_TRUE(map.isValidFrontier(g.index(r.frontier)));
+        EXPECT_LE(std::max(std::abs(r.frontier.x - r.goal.x), std::abs(r.frontier.y - r.goal.y)),
+                  1);
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_GT(found, 100);
+}
+
+// Open known space with one unknown patch at its edge: the plain search fills a disc out to
+// the patch; the bounded one little more than the way there.
+TEST(BoundedSearch, SettlesFewerCellsForAFarFrontier) {
+  MappingConfig mc;
+  mc.robot_radius_m = 0.1;
+  mc.frontier.min_unknown_block_m = 0.2;
+  KnowledgeMap map(geom(200, 200, 0.05), mc);
+  const GridGeometry& g = map.geometry();
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x)
+      if (!(x >= 180 && y >= 90 && y < 110)) map.markFree(g.index({x, y}));
+  DijkstraWorkspace ws;
+  FrontierSearchConfig plain_cfg;
+  plain_cfg.bounded_search = false;
+  const Cell start{100, 100};
+  const FrontierSearchResult plain = closestFrontier(map, start, ws, plain_cfg);
+  const FrontierSearchResult bounded = closestFrontier(map, start, ws);
+  ASSERT_TRUE(plain.found);
+  ASSERT_TRUE(bounded.found);
+  EXPECT_NEAR(plain.distance_m, 79 * 0.05, 1e-9);  // to x = 179, the cell before the patch
+  EXPECT_DOUBLE_EQ(bounded.distance_m, plain.distance_m);
+  EXPECT_GT(plain.cells_settled, 15000u);  // about the disc of radius 79 cells
+  EXPECT_LT(bounded.cells_settled, plain.cells_settled / 2)
+      << bounded.cells_settled << " vs " << plain.cells_settled;
 }
 
 }  // namespace
