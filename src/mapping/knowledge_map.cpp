@@ -147,6 +147,7 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
   ++candidateCount(x, y);
+  ++candidate_total_;
   // Most new frontier cells are slivers beside a beam in swept space: reject them at once,
   // so that the candidate counts stay near the valid frontier.
   if (rejectedQuickly(i, x, y)) reject(i, x, y);
@@ -155,6 +156,7 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
 void KnowledgeMap::reject(std::size_t i, int x, int y) {
   passage_[i] |= kPassRuleFailed;
   --candidateCount(x, y);
+  --candidate_total_;
 }
 
 bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
@@ -173,19 +175,32 @@ bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
 void KnowledgeMap::rejectQuicklyIn(int x0, int x1, int y0, int y1) {
   x0 = std::max(0, x0), y0 = std::max(0, y0);
   x1 = std::min(geometry_.width - 1, x1), y1 = std::min(geometry_.height - 1, y1);
+  if (x0 > x1 || y0 > y1) return;
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
-  for (int y = y0; y <= y1; ++y) {
-    const std::uint8_t* row = passage_.data() + static_cast<std::size_t>(y) * w;
-    for (int x = x0; x <= x1; ++x) {
-      if ((row[x] & (kPassFrontier | kPassRuleFailed)) != kPassFrontier) continue;
-      const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
-      if (rejectedQuickly(i, x, y)) reject(i, x, y);
+  const int side = 1 << kCandidateBlockShift;
+  // Only candidate blocks that still hold candidates are read cell by cell.
+  for (int by = y0 >> kCandidateBlockShift; by <= y1 >> kCandidateBlockShift; ++by) {
+    for (int bx = x0 >> kCandidateBlockShift; bx <= x1 >> kCandidateBlockShift; ++bx) {
+      if (candidatesInBlock(bx, by) == 0) continue;
+      const int ya = std::max(y0, by * side), yb = std::min(y1, by * side + side - 1);
+      const int xa = std::max(x0, bx * side), xb = std::min(x1, bx * side + side - 1);
+      for (int y = ya; y <= yb; ++y) {
+        const std::uint8_t* row = passage_.data() + static_cast<std::size_t>(y) * w;
+        for (int x = xa; x <= xb; ++x) {
+          if ((row[x] & (kPassFrontier | kPassRuleFailed)) != kPassFrontier) continue;
+          const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+          if (rejectedQuickly(i, x, y)) reject(i, x, y);
+        }
+      }
     }
   }
 }
 
 void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
-  if (!(passage_[i] & kPassRuleFailed)) --candidateCount(x, y);
+  if (!(passage_[i] & kPassRuleFailed)) {
+    --candidateCount(x, y);
+    --candidate_total_;
+  }
   // The rule-failed bit only means something for frontier cells.
   passage_[i] &= static_cast<std::uint8_t>(~kPassRuleFailed);
   // Swap with the last entry: O(1), and the vector stays dense.
@@ -510,6 +525,7 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
     const Cell c = geometry_.cellAt(index);
     --candidate_count_[static_cast<std::size_t>(c.y >> kCandidateBlockShift) * candidate_blocks_x_ +
                        static_cast<std::size_t>(c.x >> kCandidateBlockShift)];
+    --candidate_total_;
   }
   return ok;
 }

@@ -125,6 +125,8 @@ class KnowledgeMap {
   int candidatesInBlock(int bx, int by) const {
     return candidate_count_[static_cast<std::size_t>(by) * candidate_blocks_x_ + bx];
   }
+  /// Frontier cells not rejected by the valid-frontier rule yet, over the whole map.
+  std::size_t candidateTotal() const { return candidate_total_; }
   /// candidatesInBlock counted from scratch (for tests).
   int recountCandidatesInBlock(int bx, int by) const;
   /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
@@ -197,6 +199,7 @@ class KnowledgeMap {
   std::vector<std::uint32_t> frontier_;
   // See candidatesInBlock(); isValidFrontier() decrements when it rejects a cell.
   mutable std::vector<std::uint16_t> candidate_count_;
+  mutable std::size_t candidate_total_ = 0;
   int candidate_blocks_x_ = 0, candidate_blocks_y_ = 0;
   // Known occupied cells within the robot disc of each cell (saturating).
   std::vector<std::uint8_t> near_obstacles_;  // 1: a known obstacle within the radius

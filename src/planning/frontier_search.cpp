@@ -19,59 +19,66 @@ std::string frontierSearchStatusName(FrontierSearchStatus status) {
   return "unknown";
 }
 
-void goalDistanceLowerBounds(const KnowledgeMap& map, std::vector<std::uint32_t>& out) {
-  const int bw = map.candidateBlocksX(), bh = map.candidateBlocksY();
+bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
+                             std::vector<std::uint32_t>& out) {
+  const int bw = win.width, bh = win.height;
   const std::size_t n = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
   // Octile distance in blocks to the nearest block holding a candidate, by two raster passes
-  // of the 3 x 3 chamfer mask. Integer weights 2378 and 3362 (3362 / 2378 < sqrt 2) keep it
-  // a lower bound.
-  constexpr std::uint32_t kOrth = 2378, kDiag = 3362, kInf = 0xFFFFFFFFu;
+  // of the 3 x 3 chamfer mask (exact within a rectangle: octile paths stay in the bounding
+  // box of their ends). Integer weights 2378 and 3362 (3362 / 2378 < sqrt 2) keep it a lower
+  // bound.
+  constexpr std::uint32_t kOrth = 2378, kDiag = 3362, kInf = kUnreachedDistance;
   out.assign(n, kInf);
   bool any = false;
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx)
-      if (map.candidatesInBlock(bx, by) > 0) {
+      if (map.candidatesInBlock(win.bx0 + bx, win.by0 + by) > 0) {
         out[static_cast<std::size_t>(by) * bw + bx] = 0;
         any = true;
       }
-  if (!any) return;
-  auto at = [&](int bx, int by) -> std::uint32_t& {
-    return out[static_cast<std::size_t>(by) * bw + bx];
-  };
+  if (!any) return false;
   auto relax = [](std::uint32_t& v, std::uint32_t from, std::uint32_t step) {
-    if (from != kInf) v = std::min(v, from + step);
+    v = std::min(v, from == kInf ? kInf : from + step);
   };
-  for (int by = 0; by < bh; ++by)
+  for (int by = 0; by < bh; ++by) {
+    std::uint32_t* row = out.data() + static_cast<std::size_t>(by) * bw;
+    const std::uint32_t* up = by > 0 ? row - bw : nullptr;
     for (int bx = 0; bx < bw; ++bx) {
-      std::uint32_t& v = at(bx, by);
-      if (bx > 0) relax(v, at(bx - 1, by), kOrth);
-      if (by > 0) {
-        relax(v, at(bx, by - 1), kOrth);
-        if (bx > 0) relax(v, at(bx - 1, by - 1), kDiag);
-        if (bx + 1 < bw) relax(v, at(bx + 1, by - 1), kDiag);
+      std::uint32_t& v = row[bx];
+      if (bx > 0) relax(v, row[bx - 1], kOrth);
+      if (up != nullptr) {
+        relax(v, up[bx], kOrth);
+        if (bx > 0) relax(v, up[bx - 1], kDiag);
+        if (bx + 1 < bw) relax(v, up[bx + 1], kDiag);
       }
     }
-  for (int by = bh - 1; by >= 0; --by)
+  }
+  for (int by = bh - 1; by >= 0; --by) {
+    std::uint32_t* row = out.data() + static_cast<std::size_t>(by) * bw;
+    const std::uint32_t* down = by + 1 < bh ? row + bw : nullptr;
     for (int bx = bw - 1; bx >= 0; --bx) {
-      std::uint32_t& v = at(bx, by);
-      if (bx + 1 < bw) relax(v, at(bx + 1, by), kOrth);
-      if (by + 1 < bh) {
-        relax(v, at(bx, by + 1), kOrth);
-        if (bx + 1 < bw) relax(v, at(bx + 1, by + 1), kDiag);
-        if (bx > 0) relax(v, at(bx - 1, by + 1), kDiag);
+      std::uint32_t& v = row[bx];
+      if (bx + 1 < bw) relax(v, row[bx + 1], kOrth);
+      if (down != nullptr) {
+        relax(v, down[bx], kOrth);
+        if (bx + 1 < bw) relax(v, down[bx + 1], kDiag);
+        if (bx > 0) relax(v, down[bx - 1], kDiag);
       }
     }
+  }
   // Cells of blocks D apart (octile, in blocks) are at least B (D - sqrt 2) cells apart (one
   // block less along each axis), and a goal is one step from its frontier cell; every step
-  // costs at least kStepCostPerCell per cell of octile length.
-  const double side = static_cast<double>(1 << KnowledgeMap::kCandidateBlockShift);
-  constexpr double kSqrt2 = 1.4142135623730951;
+  // costs at least kStepCostPerCell per cell of octile length. In scaled units, with D in
+  // units of kOrth per block: B * D * 2377 / 2378 - (B + 1) * sqrt 2 * 2377, rounded down.
+  constexpr std::uint64_t kSide = std::uint64_t{1} << KnowledgeMap::kCandidateBlockShift;
+  constexpr std::uint64_t kLoss =
+      static_cast<std::uint64_t>((kSide + 1) * 1.4142135623730951 * (kStepCostPerCell - 1.0)) + 1;
   for (std::uint32_t& v : out) {
     if (v == kInf) continue;
-    const double blocks = static_cast<double>(v) / kOrth;
-    const double cells = std::max(0.0, side * (blocks - kSqrt2) - kSqrt2);
-    v = static_cast<std::uint32_t>(std::floor(cells * (kStepCostPerCell - 1.0)));
+    const std::uint64_t scaled = std::uint64_t{v} * kSide * 2377 / kOrth;
+    v = static_cast<std::uint32_t>(scaled > kLoss ? scaled - kLoss : 0);
   }
+  return true;
 }
 
 FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
@@ -85,35 +92,53 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
   KnowledgeMapView view{&map, config.cross_thin_unknown};
   const GridGeometry& g = map.geometry();
-  if (!config.bounded_search || !g.contains(robot_cell))
+  // No candidate anywhere: the plain search (it finds no goal; its field shows the component).
+  if (!config.bounded_search || !g.contains(robot_cell) || map.candidateTotal() == 0)
     return closestGoal(view, robot_cell, radius_cells, res, ws);
 
-  std::vector<std::uint32_t>& bounds = ws.goalBounds();
-  goalDistanceLowerBounds(map, bounds);
-  const int stride = map.candidateBlocksX();
   const int shift = KnowledgeMap::kCandidateBlockShift;
-  const std::uint64_t at_start =
-      bounds[static_cast<std::size_t>(robot_cell.y >> shift) * static_cast<std::size_t>(stride) +
-             static_cast<std::size_t>(robot_cell.x >> shift)];
-  // No candidate anywhere: the plain search (it finds no goal; its field shows the component).
-  if (at_start >= kUnreachedDistance) return closestGoal(view, robot_cell, radius_cells, res, ws);
+  const int sbx = robot_cell.x >> shift, sby = robot_cell.y >> shift;
+  // The blocks within 'r' blocks of the robot's (clipped to the map).
+  auto windowAround = [&](int r) {
+    BlockWindow w;
+    w.bx0 = std::max(0, sbx - r);
+    w.by0 = std::max(0, sby - r);
+    w.width = std::min(map.candidateBlocksX() - 1, sbx + r) - w.bx0 + 1;
+    w.height = std::min(map.candidateBlocksY() - 1, sby + r) - w.by0 + 1;
+    return w;
+  };
+  std::vector<std::uint32_t>& bounds = ws.goalBounds();
+  const double side = static_cast<double>(1 << shift);
   // First bound: the previous goal distance plus the way moved since (a replan's goal is
-  // usually near the last one) or a little above the lower bound at the start, whichever is
-  // smaller; each failed attempt raises it by half. A failed attempt costs a fraction of the
-  // next one, and a far goal is found with a bound of at most 1.5 times its distance.
-  const double lower_cells = static_cast<double>(at_start) / kStepCostPerCell;
-  double bound_cells = 1.25 * lower_cells + 32.0;
+  // usually near the last one), else a little above the lower bound at the start (from the
+  // blocks within 5 m); each failed attempt raises it by half. A failed attempt costs a
+  // fraction of the next one, and a far goal is found with a bound of at most 1.5 times its
+  // distance.
+  double bound_cells = 0.0;
   if (hint != nullptr) {
     const double dx = std::abs(hint->start.x - robot_cell.x);
     const double dy = std::abs(hint->start.y - robot_cell.y);
     const double moved = std::max(dx, dy) + (1.4142135623730951 - 1.0) * std::min(dx, dy);
     bound_cells = hint->distance_cells + moved + 8.0;
+  } else {
+    constexpr int kProbeBlocks = 32;
+    const BlockWindow probe = windowAround(kProbeBlocks);
+    double lower_cells = side * (kProbeBlocks + 1 - 1.4142135623730951) - 1.4142135623730951;
+    if (goalDistanceLowerBounds(map, probe, bounds)) {
+      const std::uint32_t at_start =
+          bounds[static_cast<std::size_t>(sby - probe.by0) * probe.width + (sbx - probe.bx0)];
+      if (at_start != kUnreachedDistance) lower_cells = at_start / kStepCostPerCell;
+    }
+    bound_cells = 1.25 * lower_cells + 32.0;
   }
-  bound_cells = std::max(bound_cells, lower_cells + 8.0);
-  view.goal_bounds = bounds.data();
-  view.goal_bounds_stride = stride;
   std::size_t settled = 0;
   for (int attempt = 0; attempt < 8; ++attempt, bound_cells *= 1.5) {
+    // Cells within the bound of the robot, and their candidates within the bound of them:
+    // the blocks within twice the bound hold all that matters.
+    const BlockWindow win = windowAround(static_cast<int>(std::ceil(2.0 * bound_cells / side)) + 2);
+    goalDistanceLowerBounds(map, win, bounds);
+    view.goal_bounds = bounds.data();
+    view.bounds_window = win;
     view.limit = static_cast<std::uint64_t>(bound_cells * kStepCostPerCell);
     FrontierSearchResult r = closestGoal(view, robot_cell, radius_cells, res, ws);
     settled += r.cells_settled;

@@ -171,6 +171,12 @@ inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
          !map.isValidFrontier(index);
 }
 
+/// A window of candidate blocks (KnowledgeMap::candidatesInBlock): [bx0, bx0 + width) x
+/// [by0, by0 + height).
+struct BlockWindow {
+  int bx0 = 0, by0 = 0, width = 0, height = 0;
+};
+
 /// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
   const KnowledgeMap* map = nullptr;
@@ -183,15 +189,20 @@ struct KnowledgeMapView {
   /// Optional bound (see FrontierSearchConfig::bounded_search): per candidate block, a lower
   /// bound of the scaled distance from any of its cells to a goal; cells with distance +
   /// bound > limit are not expanded.
+  /// Outside 'bounds_window' every cell is beyond the limit.
   const std::uint32_t* goal_bounds = nullptr;
-  int goal_bounds_stride = 0;
+  BlockWindow bounds_window{};
   std::uint64_t limit = 0;
   bool beyondBound(int x, int y, std::uint64_t d) const {
-    return goal_bounds != nullptr &&
-           d + goal_bounds[static_cast<std::size_t>(y >> KnowledgeMap::kCandidateBlockShift) *
-                               static_cast<std::size_t>(goal_bounds_stride) +
-                           static_cast<std::size_t>(x >> KnowledgeMap::kCandidateBlockShift)] >
-               limit;
+    if (goal_bounds == nullptr) return false;
+    const auto bx =
+        static_cast<unsigned>((x >> KnowledgeMap::kCandidateBlockShift) - bounds_window.bx0);
+    const auto by =
+        static_cast<unsigned>((y >> KnowledgeMap::kCandidateBlockShift) - bounds_window.by0);
+    if (bx >= static_cast<unsigned>(bounds_window.width) ||
+        by >= static_cast<unsigned>(bounds_window.height))
+      return true;
+    return d + goal_bounds[by * static_cast<unsigned>(bounds_window.width) + bx] > limit;
   }
   bool goal(std::size_t i) const {
     const std::uint8_t p = map->passage(i);
@@ -270,11 +281,14 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                      DijkstraWorkspace& ws, const FrontierSearchConfig& config = {},
                                      const FrontierSearchHint* hint = nullptr);
 
-/// Fills 'out' (row-major, candidate blocks of 'map') with a lower bound of the scaled
-/// distance (kStepCostPerCell per cell) from any cell of each block to any goal, i.e. any
-/// cell next to a frontier cell the valid-frontier rule has not rejected; kUnreachedDistance
-/// for every block if there is no such frontier cell.
-void goalDistanceLowerBounds(const KnowledgeMap& map, std::vector<std::uint32_t>& out);
+/// Fills 'out' (row-major over 'window', which must lie in the map's candidate blocks) with a
+/// lower bound of the scaled distance (kStepCostPerCell per cell) from any cell of each block
+/// to any goal next to a candidate frontier cell of the window (one the valid-frontier rule
+/// has not rejected); kUnreachedDistance where the window holds none. For a cell whose
+/// nearest candidate lies in the window, it bounds the distance to every goal. Returns
+/// whether the window holds a candidate.
+bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& window,
+                             std::vector<std::uint32_t>& out);
 
 /// Adds "planning.*" parameters for 'config' to 'out'.
 void describeParameters(FrontierSearchConfig& config, ParameterList& out);

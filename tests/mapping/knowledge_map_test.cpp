@@ -103,10 +103,14 @@ void expectConsistent(const KnowledgeMap& m) {
     for (int bx = 0; bx < m.blocksX(); ++bx)
       ASSERT_EQ(m.unknownInBlock(bx, by), m.recountUnknownInBlock(bx, by));
   auto expectCandidateCounts = [&m] {
+    std::size_t total = 0;
     for (int by = 0; by < m.candidateBlocksY(); ++by)
-      for (int bx = 0; bx < m.candidateBlocksX(); ++bx)
+      for (int bx = 0; bx < m.candidateBlocksX(); ++bx) {
         ASSERT_EQ(m.candidatesInBlock(bx, by), m.recountCandidatesInBlock(bx, by))
             << "candidate block " << bx << "," << by;
+        total += static_cast<std::size_t>(m.candidatesInBlock(bx, by));
+      }
+    EXPECT_EQ(m.candidateTotal(), total);
   };
   expectCandidateCounts();
   for (std::uint32_t f : inc) ASSERT_EQ(m.isValidFrontier(f), referenceValid(m, f)) << "cell " << f;
