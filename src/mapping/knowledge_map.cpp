@@ -283,32 +283,26 @@ inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
 
 void KnowledgeMap::stampObstacle(int x, int y) {
   // Exact C-space: every cell within the disc has an obstacle nearby. Obstacles are never
-  // removed, so a flag is enough, and a row of the disc that is flagged throughout already
-  // (most of them: a wall's cells are seen one after another) is only read.
+  // removed, so a flag is enough, and the disc of the last stamped obstacle is flagged
+  // throughout: when it is near (the next beam's hit on the same wall, a few cells on), only
+  // the part of each row outside it is visited.
   const int w = geometry_.width;
   const int h = geometry_.height;
   const CellState* s = states_.data().data();
   std::uint8_t* c = near_obstacles_.data();
   const bool pass_rule = config_.frontier.require_passable;
+  const int rmax = static_cast<int>(disc_.size() / 2);
+  const bool near_last = last_stamp_.x >= 0 && std::abs(last_stamp_.x - x) <= rmax &&
+                         std::abs(last_stamp_.y - y) <= rmax;
   bool blocked = false;
-  for (const Span& sp : disc_) {
-    const int yy = y + sp.dy;
-    if (yy < 0 || yy >= h) continue;
-    const int x0 = std::max(0, x - sp.half);
-    const int x1 = std::min(w - 1, x + sp.half);
-    std::uint8_t* row = c + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
-    bool any_clear = false;  // vectorises
-    for (int xx = x0; xx <= x1; ++xx) any_clear |= row[xx] == 0;
-    if (!any_clear) continue;
-    const CellState* srow = s + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
-    std::uint8_t* prow =
-        passage_.data() + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+  auto flag = [&](std::uint8_t* row, const CellState* srow, std::uint8_t* prow, int yy, int x0,
+                  int x1) {
     for (int xx = x0; xx <= x1; ++xx) {
+      if (row[xx] != 0) continue;
       // Only a cell with no obstacle near it yet can be traversable.
-      blocked |= row[xx] == 0 && srow[xx] == CellState::Free;
+      blocked |= srow[xx] == CellState::Free;
       // A frontier cell with an obstacle this near fails the passable part of the rule.
-      if (row[xx] == 0 && pass_rule &&
-          (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
+      if (pass_rule && (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
         reject(static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
                    static_cast<std::size_t>(xx),
                xx, yy);
@@ -316,7 +310,28 @@ void KnowledgeMap::stampObstacle(int x, int y) {
       // An obstacle within the radius: neither traversable nor thin any more.
       prow[xx] &= kPassFrontier | kPassRuleFailed;
     }
+  };
+  for (const Span& sp : disc_) {
+    const int yy = y + sp.dy;
+    if (yy < 0 || yy >= h) continue;
+    const int x0 = std::max(0, x - sp.half);
+    const int x1 = std::min(w - 1, x + sp.half);
+    const std::size_t off = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
+    std::uint8_t* row = c + off;
+    const CellState* srow = s + off;
+    std::uint8_t* prow = passage_.data() + off;
+    const int ly = yy - last_stamp_.y;
+    if (near_last && ly >= -rmax && ly <= rmax) {
+      // This row of the last disc, [lx0, lx1], is flagged already.
+      const int lh = disc_[static_cast<std::size_t>(ly + rmax)].half;
+      const int lx0 = last_stamp_.x - lh, lx1 = last_stamp_.x + lh;
+      flag(row, srow, prow, yy, x0, std::min(x1, lx0 - 1));
+      flag(row, srow, prow, yy, std::max(x0, lx1 + 1), x1);
+    } else {
+      flag(row, srow, prow, yy, x0, x1);
+    }
   }
+  last_stamp_ = {x, y};
   if (blocked) ++blocked_version_;
 }
 

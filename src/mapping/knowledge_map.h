@@ -222,6 +222,8 @@ class KnowledgeMap {
   void countKnownInBlock(int x, int y);
   bool recomputeNoObstacleNear(std::size_t index) const;
   std::vector<Span> disc_;
+  // Centre of the last stamped obstacle disc (x < 0: none yet).
+  Cell last_stamp_{-1, -1};
   int radius2_cells_ = 0;
   // Unknown-cell counts per block_ x block_ block, row-major, and cell -> block lookups.
   int square_ = 0;
