@@ -86,6 +86,13 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
             static_cast<std::uint32_t>(w * h);
       }
     }
+    // Full blocks within two blocks of each block (see rejectedQuickly).
+    full_near_.assign(block_unknown_.size(), 0);
+    const std::uint32_t full_count = static_cast<std::uint32_t>(block_) * block_;
+    for (int by = 0; by < blocks_y_; ++by)
+      for (int bx = 0; bx < blocks_x_; ++bx)
+        if (block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx] == full_count)
+          addFullNear(bx, by, 1);
     block_of_x_.resize(geometry.width);
     for (int x = 0; x < geometry.width; ++x)
       block_of_x_[x] = static_cast<std::uint32_t>(x / block_);
@@ -116,16 +123,31 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
                                                 kPassThinCandidate);
     }
   }
-  // The block no longer makes the squares around it fully unknown: frontier cells within a
-  // square side of it may fail the rule now.
-  const int reach = std::max(square_, block_);
-  rejectQuicklyIn(x0 - reach, x1 - 1 + reach, y0 - reach, y1 - 1 + reach);
+  // The block no longer makes the squares around it fully unknown: the frontier cells that
+  // may fail the rule now are those with a square holding it (exact rule: the square's
+  // corner cell within [X0 + k - B, X0 + B - 1] along each axis, for block [X0, X0 + k)), or
+  // with it among the 3 x 3 blocks around their own (aligned rule).
+  if (config_.frontier.exact_unknown_square)
+    rejectQuicklyIn(x0 + block_ - square_, x0 + square_ - 1, y0 + block_ - square_,
+                    y0 + square_ - 1);
+  else
+    rejectQuicklyIn(x0 - block_, x0 + 2 * block_ - 1, y0 - block_, y0 + 2 * block_ - 1);
 }
 
 inline void KnowledgeMap::countKnownInBlock(int x, int y) {
   const std::uint32_t bx = block_of_x_[x], by = block_row_of_y_[y];
   std::uint32_t& unknown = block_unknown_[by * blocks_x_ + bx];
-  if (unknown-- == static_cast<std::uint32_t>(block_) * block_) openBlock(bx, by);
+  if (unknown-- == static_cast<std::uint32_t>(block_) * block_) {
+    addFullNear(static_cast<int>(bx), static_cast<int>(by), -1);
+    openBlock(bx, by);
+  }
+}
+
+void KnowledgeMap::addFullNear(int bx, int by, int delta) {
+  for (int y = std::max(0, by - 2); y <= std::min(blocks_y_ - 1, by + 2); ++y)
+    for (int x = std::max(0, bx - 2); x <= std::min(blocks_x_ - 1, bx + 2); ++x)
+      full_near_[static_cast<std::size_t>(y) * blocks_x_ + x] = static_cast<std::uint8_t>(
+          full_near_[static_cast<std::size_t>(y) * blocks_x_ + x] + delta);
 }
 
 std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
@@ -162,6 +184,10 @@ void KnowledgeMap::reject(std::size_t i, int x, int y) {
 bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
   if (config_.frontier.require_passable && near_obstacles_[i] != 0) return true;
   if (block_ == 0) return false;
+  // Every square the rule looks at lies within two blocks of the cell's block: with no full
+  // block there, the cell fails (the common case: a sliver in swept space).
+  if (full_near_[static_cast<std::size_t>(block_row_of_y_[y]) * blocks_x_ + block_of_x_[x]] == 0)
+    return true;
   if (!config_.frontier.exact_unknown_square) return !blockTest(x, y);
   const int b = square_, w = geometry_.width, h = geometry_.height;
   for (int q = 0; q < 4; ++q) {

@@ -231,6 +231,9 @@ class KnowledgeMap {
   int blocks_x_ = 0;
   int blocks_y_ = 0;
   std::vector<std::uint32_t> block_unknown_;
+  // Full blocks within two blocks (5 x 5 around each block, at most 25).
+  std::vector<std::uint8_t> full_near_;
+  void addFullNear(int bx, int by, int delta);
   std::vector<std::uint32_t> block_of_x_;
   std::vector<std::uint32_t> block_row_of_y_;
   std::size_t free_count_ = 0;
