@@ -88,6 +88,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     }
     // Full blocks within two blocks of each block (see rejectedQuickly).
     full_near_.assign(block_unknown_.size(), 0);
+    block_swept_.assign(block_unknown_.size(), 0);
     const std::uint32_t full_count = static_cast<std::uint32_t>(block_) * block_;
     for (int by = 0; by < blocks_y_; ++by)
       for (int bx = 0; bx < blocks_x_; ++bx)
@@ -136,7 +137,12 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
 
 inline void KnowledgeMap::countKnownInBlock(int x, int y) {
   const std::uint32_t bx = block_of_x_[x], by = block_row_of_y_[y];
-  std::uint32_t& unknown = block_unknown_[by * blocks_x_ + bx];
+  const std::uint32_t b = by * blocks_x_ + bx;
+  if (!block_swept_[b]) {
+    block_swept_[b] = 1;
+    swept_blocks_.push_back(b);
+  }
+  std::uint32_t& unknown = block_unknown_[b];
   if (unknown-- == static_cast<std::uint32_t>(block_) * block_) {
     addFullNear(static_cast<int>(bx), static_cast<int>(by), -1);
     openBlock(bx, by);

@@ -136,6 +136,8 @@ class KnowledgeMap {
   int blockSideCells() const { return block_; }
   /// Unknown cells in block (bx, by) (cells outside the grid count as known).
   int unknownInBlock(int bx, int by) const;
+  /// Blocks in the order their first cell became known (each once).
+  const std::vector<std::uint32_t>& sweptBlocks() const { return swept_blocks_; }
   /// Number of blocks along x.
   int blocksX() const { return blocks_x_; }
   /// Number of blocks along y.
@@ -233,6 +235,9 @@ class KnowledgeMap {
   std::vector<std::uint32_t> block_unknown_;
   // Full blocks within two blocks (5 x 5 around each block, at most 25).
   std::vector<std::uint8_t> full_near_;
+  // See sweptBlocks(); block_swept_ marks the blocks listed.
+  std::vector<std::uint32_t> swept_blocks_;
+  std::vector<std::uint8_t> block_swept_;
   void addFullNear(int bx, int by, int delta);
   std::vector<std::uint32_t> block_of_x_;
   std::vector<std::uint32_t> block_row_of_y_;

@@ -66,8 +66,14 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
   const int n = std::max(1, static_cast<int>(std::ceil(piece.length / (0.25 * res))));
   const double half = piece.length / (2.0 * n) + 1e-9 * res;
   int last[4] = {1, 0, 1, 0};  // empty range: nothing checked yet
+  // A line's direction once, not per sample (the same arithmetic as segmentAt's).
+  const bool line = piece.curvature == 0.0;
+  const double cos_h = line ? std::cos(piece.start_heading) : 0.0;
+  const double sin_h = line ? std::sin(piece.start_heading) : 0.0;
   for (int k = 0; k < n; ++k) {
-    const Vec2 m = segmentAt(piece, (k + 0.5) * piece.length / n).position;
+    const double t = (k + 0.5) * piece.length / n;
+    const Vec2 m = line ? Vec2{piece.start.x + t * cos_h, piece.start.y + t * sin_h}
+                        : segmentAt(piece, t).position;
     const int x0 = static_cast<int>(std::floor((m.x - half - g.origin_x) / res));
     const int x1 = static_cast<int>(std::floor((m.x + half - g.origin_x) / res));
     const int y0 = static_cast<int>(std::floor((m.y - half - g.origin_y) / res));

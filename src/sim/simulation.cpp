@@ -98,13 +98,11 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
     const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
                     static_cast<std::size_t>(knowledge_.blocksY());
     component_free_in_block_.assign(nb, 0);
-    block_area_.assign(nb, 0);
     for (int y = 0; y < g.height; ++y) {
       for (int x = 0; x < g.width; ++x) {
         const std::size_t b =
             static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
             static_cast<std::size_t>(x / side);
-        ++block_area_[b];
         if (world_->component.at({x, y}) == start_component_) ++component_free_in_block_[b];
       }
     }
@@ -152,16 +150,11 @@ void Simulation::end(RunStatus status) {
 
 double Simulation::sweptCoverage() const {
   if (component_free_in_block_.empty() || start_component_size_ == 0) return coverage();
-  std::size_t swept = 0;
-  const int bx = knowledge_.blocksX();
-  for (std::size_t b = 0; b < component_free_in_block_.size(); ++b) {
-    if (component_free_in_block_[b] == 0) continue;
-    const int x = static_cast<int>(b % static_cast<std::size_t>(bx)),
-              y = static_cast<int>(b / static_cast<std::size_t>(bx));
-    if (static_cast<std::uint32_t>(knowledge_.unknownInBlock(x, y)) < block_area_[b])
-      swept += component_free_in_block_[b];
-  }
-  return static_cast<double>(swept) / static_cast<double>(start_component_size_);
+  // A block is swept from its first known cell on: add the blocks swept since last time.
+  const std::vector<std::uint32_t>& log = knowledge_.sweptBlocks();
+  for (; swept_blocks_seen_ < log.size(); ++swept_blocks_seen_)
+    swept_free_cells_ += component_free_in_block_[log[swept_blocks_seen_]];
+  return static_cast<double>(swept_free_cells_) / static_cast<double>(start_component_size_);
 }
 
 double Simulation::coverage() const {
@@ -269,12 +262,21 @@ bool Simulation::goalFrontierExplored() {
   const long long r2 = static_cast<long long>(r) * r;
   long long best = r2 + 1;
   Cell found{-1, -1};
+  const int shift = KnowledgeMap::kCandidateBlockShift;
   for (int dy = -r; dy <= r; ++dy) {
+    const int y = goal_frontier_.y + dy;
+    if (y < 0 || y >= g.height) continue;
     for (int dx = -r; dx <= r; ++dx) {
+      const int x = goal_frontier_.x + dx;
+      if (x < 0 || x >= g.width) continue;
+      // Valid cells are candidates: skip the rest of a candidate block that holds none.
+      if (knowledge_.candidatesInBlock(x >> shift, y >> shift) == 0) {
+        dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
+        continue;
+      }
       const long long d2 = static_cast<long long>(dx) * dx + static_cast<long long>(dy) * dy;
       if (d2 >= best) continue;
-      const Cell c{goal_frontier_.x + dx, goal_frontier_.y + dy};
-      if (!g.contains(c)) continue;
+      const Cell c{x, y};
       const std::size_t i = g.index(c);
       const std::uint8_t p = knowledge_.passage(i);
       if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=

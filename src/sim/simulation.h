@@ -94,6 +94,9 @@ class Simulation {
   void end(RunStatus status);
   double coverage() const;
   double sweptCoverage() const;
+  // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
+  mutable std::size_t swept_blocks_seen_ = 0;
+  mutable std::size_t swept_free_cells_ = 0;
 
   std::shared_ptr<const World> world_;
   SimConfig config_;
@@ -173,9 +176,8 @@ class Simulation {
   std::int32_t start_component_ = -1;
   std::size_t start_component_size_ = 0;
   std::size_t known_free_in_component_ = 0;
-  // Per knowledge-map block: free cells of the start component, and cells inside the grid.
+  // Per knowledge-map block: free cells of the start component.
   std::vector<std::uint32_t> component_free_in_block_;
-  std::vector<std::uint32_t> block_area_;
 
   RunMetrics metrics_;
   std::vector<TrajectorySample> trajectory_;
