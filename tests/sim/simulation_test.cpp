@@ -168,6 +168,30 @@ TEST(Simulation, GoalFrontierRegionSparesReplans) {
   EXPECT_LT(region.metrics.replans_by_reason[explored], cell.metrics.replans_by_reason[explored]);
 }
 
+// The bounded closest-frontier search finds goals at the same distance as the paper's search;
+// on these runs (no ties) the same goals, so the whole run is the same, with less work.
+TEST(Simulation, BoundedSearchChangesOnlyThePlanningWork) {
+  for (const char* strategy : {"cr", "ssrg"}) {
+    SimConfig config;
+    auto w = world("simple");
+    const Pose2 start = startForSeed(*w, config, 3);
+    RunResult bounded = runExploration(w, config, strategy, start);
+    config.search.bounded_search = false;
+    RunResult plain = runExploration(w, config, strategy, start);
+    EXPECT_EQ(bounded.status, RunStatus::Complete);
+    EXPECT_LT(bounded.metrics.planning_cells_settled, plain.metrics.planning_cells_settled)
+        << strategy;
+    for (RunResult* r : {&bounded, &plain}) {
+      r->metrics.wall_s = r->metrics.planning_wall_s = 0;
+      r->metrics.planning_cells_settled = 0;
+    }
+    EXPECT_EQ(runResultJson(bounded), runResultJson(plain)) << strategy;
+    ASSERT_EQ(bounded.trajectory.size(), plain.trajectory.size()) << strategy;
+    for (std::size_t i = 0; i < bounded.trajectory.size(); ++i)
+      ASSERT_EQ(bounded.trajectory[i].pose, plain.trajectory[i].pose) << strategy << " " << i;
+  }
+}
+
 TEST(Simulation, SameSeedSameResult) {
   SimConfig config;
   auto w = world("simple");
