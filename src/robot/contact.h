@@ -45,4 +45,9 @@ void discCells(const GridGeometry& geometry, Vec2 center, double radius_m, DiscC
 /// discOverlapsOccupied for precomputed disc cells.
 bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc);
 
+/// True if a cell of 'to' that 'from' does not cover is occupied in the truth (or outside the
+/// grid): for a body moving from a pose known to touch nothing, the same answer as
+/// discOverlapsOccupied(truth, to) from the few newly covered cells of each row.
+bool discNewlyOverlapsOccupied(const TruthMap& truth, const DiscCells& from, const DiscCells& to);
+
 }  // namespace exsim

@@ -484,7 +484,9 @@ bool Simulation::step() {
       events_.push_back({time_s_, "fallback", toString(follower_.lastFallback())});
     }
   }
-  if (discOverlapsOccupied(world_->truth, bodyNext(next))) {
+  // The body at 'pose_' touches nothing (the start is checked, and the robot only moves to
+  // poses that pass), so only the cells the motion newly covers can make a contact.
+  if (discNewlyOverlapsOccupied(world_->truth, bodyNow(), bodyNext(next))) {
     // The body would touch the truth: the robot stays where it is. One contact is counted
     // (and one replan forced) per episode; the episode ends once the robot moves freely.
     if (!in_contact_) {

@@ -106,5 +106,40 @@ TEST(Contact, MatchesBruteForceOnRandomDiscs) {
   EXPECT_GT(misses, 300);
 }
 
+// A body that touches nothing moves a little: the newly covered cells decide, exactly as the
+// whole body would.
+TEST(Contact, NewlyCoveredCellsDecideForABodyThatTouchesNothing) {
+  std::mt19937_64 rng(11);
+  auto uniform = [&](double a, double b) {
+    return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.width = 60;
+  g.height = 50;
+  TruthMap t(g, CellState::Free);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (rng() % 60 == 0) t[i] = CellState::Occupied;
+  }
+  int moves = 0, contacts = 0;
+  DiscCells from, to;
+  for (int k = 0; k < 20000 && moves < 2000; ++k) {
+    const Vec2 a{uniform(-0.2, 3.2), uniform(-0.2, 2.7)};
+    const double r = uniform(0.02, 0.3);
+    discCells(g, a, r, from);
+    if (discOverlapsOccupied(t, from)) continue;
+    const Vec2 b{a.x + uniform(-0.08, 0.08), a.y + uniform(-0.08, 0.08)};
+    discCells(g, b, r, to);
+    const bool expected = discOverlapsOccupied(t, to);
+    ASSERT_EQ(discNewlyOverlapsOccupied(t, from, to), expected) << a.x << "," << a.y << " r " << r;
+    ASSERT_FALSE(discNewlyOverlapsOccupied(t, from, from));
+    ++moves;
+    contacts += expected ? 1 : 0;
+  }
+  EXPECT_EQ(moves, 2000);
+  EXPECT_GT(contacts, 100);
+  EXPECT_GT(moves - contacts, 100);
+}
+
 }  // namespace
 }  // namespace exsim
