@@ -68,28 +68,14 @@ bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc) {
 bool discNewlyOverlapsOccupied(const TruthMap& truth, const DiscCells& from, const DiscCells& to) {
   const GridGeometry& g = truth.geometry();
   const auto* cells = reinterpret_cast<const unsigned char*>(truth.data().data());
-  for (std::size_t k = 0; k < to.rows.size(); ++k) {
-    const CellRun next = to.rows[k];
-    if (next.empty()) continue;
-    const int y = to.row_lo + static_cast<int>(k);
-    const CellRun now = from.row(y);
-    // 'next' minus 'now': at most two runs.
-    CellRun parts[2] = {next, {}};
-    if (!now.empty() && now.hi >= next.lo && now.lo <= next.hi) {
-      parts[0] = {next.lo, now.lo - 1};
-      parts[1] = {now.hi + 1, next.hi};
-    }
-    for (const CellRun& part : parts) {
-      if (part.empty()) continue;
-      if (y < 0 || y >= g.height || part.lo < 0 || part.hi >= g.width) return true;
-      const unsigned char* row =
-          cells + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
-      if (std::memchr(row + part.lo, static_cast<int>(CellState::Occupied),
-                      static_cast<std::size_t>(part.hi - part.lo + 1)))
-        return true;
-    }
-  }
-  return false;
+  return anyNewlyCovered(from, to, [&](int y, CellRun run) {
+    // Any cell outside the grid counts as occupied.
+    if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
+    const unsigned char* row =
+        cells + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
+    return std::memchr(row + run.lo, static_cast<int>(CellState::Occupied),
+                       static_cast<std::size_t>(run.hi - run.lo + 1)) != nullptr;
+  });
 }
 
 bool discOverlapsOccupied(const TruthMap& truth, Vec2 center, double radius_m) {

@@ -42,6 +42,26 @@ struct DiscCells {
 /// Fills 'out' with the cells of the disc (reusing its memory).
 void discCells(const GridGeometry& geometry, Vec2 center, double radius_m, DiscCells& out);
 
+/// Calls f(y, run) for each run of cells of 'to' that 'from' does not cover (at most two a
+/// row; not clipped to any grid) until f returns true; returns whether it did.
+template <class F>
+bool anyNewlyCovered(const DiscCells& from, const DiscCells& to, F&& f) {
+  for (std::size_t k = 0; k < to.rows.size(); ++k) {
+    const CellRun next = to.rows[k];
+    if (next.empty()) continue;
+    const int y = to.row_lo + static_cast<int>(k);
+    const CellRun now = from.row(y);
+    CellRun parts[2] = {next, {}};
+    if (!now.empty() && now.hi >= next.lo && now.lo <= next.hi) {
+      parts[0] = {next.lo, now.lo - 1};
+      parts[1] = {now.hi + 1, next.hi};
+    }
+    for (const CellRun& part : parts)
+      if (!part.empty() && f(y, part)) return true;
+  }
+  return false;
+}
+
 /// discOverlapsOccupied for precomputed disc cells.
 bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc);
 

@@ -76,32 +76,18 @@ GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const D
                          int sliver_cells) {
   const GridGeometry& g = map.geometry();
   GuardVerdict verdict = GuardVerdict::Clear;
-  for (std::size_t k = 0; k < to.rows.size(); ++k) {
-    const CellRun next = to.rows[k];
-    if (next.empty()) continue;
-    const int y = to.row_lo + static_cast<int>(k);
-    const CellRun now = from.row(y);
-    // Newly covered cells of this row: 'next' minus 'now', at most two runs.
-    CellRun parts[2] = {next, {}};
-    if (!now.empty() && now.hi >= next.lo && now.lo <= next.hi) {
-      parts[0] = {next.lo, now.lo - 1};
-      parts[1] = {now.hi + 1, next.hi};
+  const bool obstacle = anyNewlyCovered(from, to, [&](int y, CellRun run) {
+    if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
+    for (int x = run.lo; x <= run.hi; ++x) {
+      const CellState s = map.state(g.index({x, y}));
+      if (s == CellState::Occupied) return true;
+      if (s == CellState::Unknown && verdict == GuardVerdict::Clear &&
+          !isSliver(map, x, y, sliver_cells))
+        verdict = GuardVerdict::Unknown;
     }
-    for (const CellRun& part : parts) {
-      if (part.empty()) continue;
-      if (y < 0 || y >= g.height || part.lo < 0 || part.hi >= g.width)
-        return GuardVerdict::Obstacle;
-      for (int x = part.lo; x <= part.hi; ++x) {
-        const CellState s = map.state(g.index({x, y}));
-        if (s == CellState::Occupied) return GuardVerdict::Obstacle;
-        if (s == CellState::Unknown && verdict == GuardVerdict::Clear &&
-            !isSliver(map, x, y, sliver_cells)) {
-          verdict = GuardVerdict::Unknown;
-        }
-      }
-    }
-  }
-  return verdict;
+    return false;
+  });
+  return obstacle ? GuardVerdict::Obstacle : verdict;
 }
 
 }  // namespace exsim

@@ -79,11 +79,14 @@ bool bruteForce(const TruthMap& t, Vec2 c, double r) {
   return false;
 }
 
+// Uniform in [a, b), from the top 53 bits of one draw.
+double uniformIn(std::mt19937_64& rng, double a, double b) {
+  return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
 TEST(Contact, MatchesBruteForceOnRandomDiscs) {
   std::mt19937_64 rng(7);
-  auto uniform = [&](double a, double b) {
-    return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  };
+  auto uniform = [&](double a, double b) { return uniformIn(rng, a, b); };
   GridGeometry g;
   g.resolution = 0.1;
   g.origin_x = -1.0;
@@ -110,9 +113,7 @@ TEST(Contact, MatchesBruteForceOnRandomDiscs) {
 // whole body would.
 TEST(Contact, NewlyCoveredCellsDecideForABodyThatTouchesNothing) {
   std::mt19937_64 rng(11);
-  auto uniform = [&](double a, double b) {
-    return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  };
+  auto uniform = [&](double a, double b) { return uniformIn(rng, a, b); };
   GridGeometry g;
   g.resolution = 0.05;
   g.width = 60;
