@@ -120,8 +120,8 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
       if (states_[i] == CellState::Unknown && near_obstacles_[i] == 0)
-        passage_[i] = static_cast<std::uint8_t>((passage_[i] & (kPassFrontier | kPassRuleFailed)) |
-                                                kPassThinCandidate);
+        passage_[i] = withCrossable(static_cast<std::uint8_t>(
+            (passage_[i] & (kPassFrontier | kPassRuleFailed)) | kPassThinCandidate));
     }
   }
   // The block no longer makes the squares around it fully unknown: the frontier cells that
@@ -160,18 +160,19 @@ std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   // The rule-failed bit is a cache of isValidFrontier, kept as is.
   std::uint8_t p = static_cast<std::uint8_t>((isFrontier(index) ? kPassFrontier : 0) |
                                              (passage_[index] & kPassRuleFailed));
-  if (recomputeTraversable(index)) return static_cast<std::uint8_t>(p | kPassTraversable);
+  if (recomputeTraversable(index))
+    return withCrossable(static_cast<std::uint8_t>(p | kPassTraversable));
   if (states_[index] != CellState::Unknown || block_ == 0 || !recomputeNoObstacleNear(index))
-    return p;
+    return withCrossable(p);
   const Cell c = geometry_.cellAt(index);
   const int b = block_;
   const bool swept = recountUnknownInBlock(c.x / b, c.y / b) < b * b;
-  return static_cast<std::uint8_t>(swept ? p | kPassThinCandidate : p);
+  return withCrossable(static_cast<std::uint8_t>(swept ? p | kPassThinCandidate : p));
 }
 
 void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   // A cell becomes a frontier cell once (when a neighbour becomes free), never rejected yet.
-  passage_[i] |= kPassFrontier;
+  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] | kPassFrontier));
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
   ++candidateCount(x, y);
@@ -182,7 +183,7 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
 }
 
 void KnowledgeMap::reject(std::size_t i, int x, int y) {
-  passage_[i] |= kPassRuleFailed;
+  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] | kPassRuleFailed));
   --candidateCount(x, y);
   --candidate_total_;
 }
@@ -234,7 +235,7 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
     --candidate_total_;
   }
   // The rule-failed bit only means something for frontier cells.
-  passage_[i] &= static_cast<std::uint8_t>(~kPassRuleFailed);
+  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] & ~kPassRuleFailed));
   // Swap with the last entry: O(1), and the vector stays dense.
   const std::uint32_t p = frontier_pos_[i];
   const std::uint32_t last = frontier_.back();
@@ -242,7 +243,7 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
   frontier_pos_[last] = p;
   frontier_.pop_back();
   frontier_pos_[i] = kNoPos;
-  passage_[i] &= static_cast<std::uint8_t>(~kPassFrontier);
+  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] & ~kPassFrontier));
 }
 
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
@@ -250,8 +251,9 @@ inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   ++free_count_;
   // Free cells are never frontier cells (fixFrontierAround removes it from the set next).
   // The frontier bits stay until fixFrontierAround removes the cell from the set.
-  passage_[i] = static_cast<std::uint8_t>((near_obstacles_[i] == 0 ? kPassTraversable : 0) |
-                                          (passage_[i] & (kPassFrontier | kPassRuleFailed)));
+  passage_[i] =
+      withCrossable(static_cast<std::uint8_t>((near_obstacles_[i] == 0 ? kPassTraversable : 0) |
+                                              (passage_[i] & (kPassFrontier | kPassRuleFailed))));
   if (block_ > 0) countKnownInBlock(x, y);
 }
 
@@ -568,7 +570,7 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
   if (!ok) {
-    passage_[index] |= kPassRuleFailed;
+    passage_[index] = withCrossable(static_cast<std::uint8_t>(passage_[index] | kPassRuleFailed));
     const Cell c = geometry_.cellAt(index);
     --candidate_count_[static_cast<std::size_t>(c.y >> kCandidateBlockShift) * candidate_blocks_x_ +
                        static_cast<std::size_t>(c.x >> kCandidateBlockShift)];

@@ -90,7 +90,7 @@ class KnowledgeMap {
   /// the closest-frontier search reads one byte per neighbour): kPassTraversable for
   /// isTraversable cells, kPassThinCandidate for unknown cells with no known obstacle within
   /// the radius whose block is not fully unknown (thin unknown unless a valid frontier), else
-  /// 0; kPassFrontier is or-ed in for frontier cells.
+  /// 0; kPassFrontier is or-ed in for frontier cells (and the bits below).
   std::uint8_t passage(std::size_t index) const { return passage_[index]; }
   static constexpr std::uint8_t kPassTraversable = 1;
   static constexpr std::uint8_t kPassThinCandidate = 2;
@@ -98,6 +98,17 @@ class KnowledgeMap {
   static constexpr std::uint8_t kPassFrontier = 4;
   /// The valid-frontier rule has failed for this frontier cell (it never passes again).
   static constexpr std::uint8_t kPassRuleFailed = 8;
+  /// Traversable when planning across thin unknown, with no rule to ask: kPassTraversable, or
+  /// kPassThinCandidate and not a frontier cell the rule has not rejected (derived from the
+  /// bits above, kept with them).
+  static constexpr std::uint8_t kPassCrossable = 16;
+  /// 'p' with its kPassCrossable bit derived from its other bits.
+  static constexpr std::uint8_t withCrossable(std::uint8_t p) {
+    const unsigned kind = p & kPassKindMask;
+    const bool ask = (p & (kPassFrontier | kPassRuleFailed)) == kPassFrontier;
+    const bool crossable = kind == kPassTraversable || (kind == kPassThinCandidate && !ask);
+    return static_cast<std::uint8_t>((p & ~kPassCrossable) | (crossable ? kPassCrossable : 0));
+  }
   /// passage() computed from scratch (for tests and validation builds).
   std::uint8_t recomputePassage(std::size_t index) const;
   /// True if a known occupied cell lies within the robot radius of 'index'.

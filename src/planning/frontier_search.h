@@ -165,6 +165,7 @@ inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
   const std::uint8_t kind = p & KnowledgeMap::kPassKindMask;
   if (kind == KnowledgeMap::kPassTraversable) return true;
   if (kind != KnowledgeMap::kPassThinCandidate || !cross_thin_unknown) return false;
+  if (p & KnowledgeMap::kPassCrossable) return true;
   // A valid frontier is a goal, never a cell to walk through.
   return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
              KnowledgeMap::kPassFrontier ||
@@ -240,13 +241,17 @@ struct KnowledgeMapView {
     unsigned p[8];
     unsigned all = 0xFFu, any = 0;
     for (int k = 0; k < 8; ++k) {
-      p[k] = map->passage(static_cast<std::size_t>(c + offset[k])) & 15u;
-      all &= p[k];
-      any |= p[k];
+      const unsigned byte = map->passage(static_cast<std::size_t>(c + offset[k]));
+      p[k] = byte & 15u;
+      all &= byte;
+      any |= byte;
     }
-    // Open known space, the common case: every neighbour traversable (kind bits 01), and
-    // traversable cells are known free, so never goals.
-    if ((all & KnowledgeMap::kPassTraversable) && !(any & KnowledgeMap::kPassThinCandidate)) {
+    // Open space, the common case: every neighbour traversable (kind bits 01; across thin
+    // unknown: crossable, which slivers between beams are too). Such cells are never goals.
+    const bool open = cross_thin_unknown ? (all & KnowledgeMap::kPassCrossable) != 0
+                                         : (all & KnowledgeMap::kPassTraversable) &&
+                                               !(any & KnowledgeMap::kPassThinCandidate);
+    if (open) {
       traversable = 0xFFu;
       goal = 0;
       return;
