@@ -133,9 +133,11 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   }
   std::size_t settled = 0;
   for (int attempt = 0; attempt < 8; ++attempt, bound_cells *= 1.5) {
-    // Cells within the bound of the robot, and their candidates within the bound of them:
-    // the blocks within twice the bound hold all that matters.
-    const BlockWindow win = windowAround(static_cast<int>(std::ceil(2.0 * bound_cells / side)) + 2);
+    // A cell on a shortest path to a goal within the bound has a candidate within the bound
+    // of the robot (robot -> cell -> goal, plus one step to the frontier cell), so the blocks
+    // within the bound hold all that matters; elsewhere the window only overestimates the
+    // bound where no shortest path runs, and beyond it every cell is beyond the bound anyway.
+    const BlockWindow win = windowAround(static_cast<int>(std::ceil(bound_cells / side)) + 2);
     goalDistanceLowerBounds(map, win, bounds);
     view.goal_bounds = bounds.data();
     view.bounds_window = win;
