@@ -96,9 +96,16 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   if (!config.bounded_search || !g.contains(robot_cell) || map.candidateTotal() == 0)
     return closestGoal(view, robot_cell, radius_cells, res, ws);
 
+  // The search starts from the robot's cell or, outside the C-space, from the traversable
+  // cell closestGoal() relocates it to (found the same way here): the window centres there.
+  Cell start = robot_cell;
+  if (!view.traversable(g.index(robot_cell), robot_cell.x, robot_cell.y)) {
+    start = view.nearestTraversable(robot_cell, radius_cells);
+    if (start.x < 0) return closestGoal(view, robot_cell, radius_cells, res, ws);
+  }
   const int shift = KnowledgeMap::kCandidateBlockShift;
-  const int sbx = robot_cell.x >> shift, sby = robot_cell.y >> shift;
-  // The blocks within 'r' blocks of the robot's (clipped to the map).
+  const int sbx = start.x >> shift, sby = start.y >> shift;
+  // The blocks within 'r' blocks of the start's (clipped to the map).
   auto windowAround = [&](int r) {
     BlockWindow w;
     w.bx0 = std::max(0, sbx - r);
@@ -116,8 +123,8 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   // distance.
   double bound_cells = 0.0;
   if (hint != nullptr) {
-    const double dx = std::abs(hint->start.x - robot_cell.x);
-    const double dy = std::abs(hint->start.y - robot_cell.y);
+    const double dx = std::abs(hint->start.x - start.x);
+    const double dy = std::abs(hint->start.y - start.y);
     const double moved = std::max(dx, dy) + (1.4142135623730951 - 1.0) * std::min(dx, dy);
     bound_cells = hint->distance_cells + moved + 8.0;
   } else {
@@ -134,7 +141,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   std::size_t settled = 0;
   for (int attempt = 0; attempt < 8; ++attempt, bound_cells *= 1.5) {
     // A cell on a shortest path to a goal within the bound has a candidate within the bound
-    // of the robot (robot -> cell -> goal, plus one step to the frontier cell), so the blocks
+    // of the start (start -> cell -> goal, plus one step to the frontier cell), so the blocks
     // within the bound hold all that matters; elsewhere the window only overestimates the
     // bound where no shortest path runs, and beyond it every cell is beyond the bound anyway.
     const BlockWindow win = windowAround(static_cast<int>(std::ceil(bound_cells / side)) + 2);

@@ -230,7 +230,7 @@ TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
     return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
   };
   const RotatingScanner scanner(scannerPreset("vz400"));
-  int compared = 0, found = 0;
+  int compared = 0, found = 0, relocated = 0;
   for (int trial = 0; trial < 4; ++trial) {
     const GridGeometry g = geom(260, 260, 0.02);
     TruthMap truth(g, CellState::Free);
@@ -246,7 +246,7 @@ TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
           truth.at({x, y}) = CellState::Occupied;
     }
     MappingConfig mc;
-    mc.robot_radius_m = 0.1 + 0.05 * trial;
+    mc.robot_radius_m = 0.1 + 0.15 * trial;  // up to 0.55 m: relocations beyond two blocks
     mc.frontier.min_unknown_block_m = 0.2 + 0.05 * trial;
     mc.frontier.exact_unknown_square = trial != 3;
     KnowledgeMap map(g, mc);
@@ -262,8 +262,10 @@ TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
     plain_cfg.bounded_search = false;
     for (int q = 0; q < 120; ++q) {
       const Cell start{static_cast<int>(uniform(1, 259)), static_cast<int>(uniform(1, 259))};
-      if (!map.isTraversable(g.index(start))) continue;
+      // Traversable starts, and known free ones outside the C-space (the search relocates them).
+      if (map.state(g.index(start)) != CellState::Free) continue;
       const FrontierSearchResult plain = closestFrontier(map, start, ws, plain_cfg);
+      relocated += plain.start_relocated ? 1 : 0;
       const double d_cells = plain.distance_m / g.resolution;
       const FrontierSearchHint hints[] = {{start, 0.0}, {start, d_cells}, {{1, 1}, 10.0 * d_cells}};
       for (int h = -1; h < 3; ++h) {
@@ -277,7 +279,8 @@ TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
         EXPECT_DOUBLE_EQ(r.distance_m, plain.distance_m) << "trial " << trial << " hint " << h;
         EXPECT_NEAR(gridPathLengthCells(r.path) * g.resolution, r.distance_m, 1e-6);
         ASSERT_FALSE(r.path.empty());
-        EXPECT_EQ(r.path.front(), start);
+        EXPECT_EQ(r.path.front(), r.start);
+        EXPECT_EQ(r.start, plain.start);
         EXPECT_EQ(r.path.back(), r.goal);
         for (const Cell& c : r.path) EXPECT_TRUE(plannerTraversable(map, g.index(c), true));
         EXPECT_TRUE(map.isValidFrontier(g.index(r.frontier)));
@@ -288,6 +291,7 @@ TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
   }
   EXPECT_GT(compared, 200);
   EXPECT_GT(found, 100);
+  EXPECT_GT(relocated, 20);
 }
 
 // Open known space with one unknown patch at its edge: the plain search fills a disc out to
