@@ -182,7 +182,7 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   if (rejectedQuickly(i, x, y)) reject(i, x, y);
 }
 
-void KnowledgeMap::reject(std::size_t i, int x, int y) {
+void KnowledgeMap::reject(std::size_t i, int x, int y) const {
   passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] | kPassRuleFailed));
   --candidateCount(x, y);
   --candidate_total_;
@@ -249,8 +249,8 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   states_[i] = CellState::Free;
   ++free_count_;
-  // Free cells are never frontier cells (fixFrontierAround removes it from the set next).
-  // The frontier bits stay until fixFrontierAround removes the cell from the set.
+  // Free cells are never frontier cells: the frontier bits stay only until
+  // fixFrontierAround removes the cell from the set, next.
   passage_[i] =
       withCrossable(static_cast<std::uint8_t>((near_obstacles_[i] == 0 ? kPassTraversable : 0) |
                                               (passage_[i] & (kPassFrontier | kPassRuleFailed))));
@@ -570,11 +570,8 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }
   if (!ok) {
-    passage_[index] = withCrossable(static_cast<std::uint8_t>(passage_[index] | kPassRuleFailed));
     const Cell c = geometry_.cellAt(index);
-    --candidate_count_[static_cast<std::size_t>(c.y >> kCandidateBlockShift) * candidate_blocks_x_ +
-                       static_cast<std::size_t>(c.x >> kCandidateBlockShift)];
-    --candidate_total_;
+    reject(index, c.x, c.y);
   }
   return ok;
 }

@@ -188,7 +188,7 @@ class KnowledgeMap {
   void setOccupied(std::size_t i, int x, int y);
   void addFrontier(std::uint32_t i, int x, int y);
   void removeFrontier(std::uint32_t i, int x, int y);
-  std::uint16_t& candidateCount(int x, int y) {
+  std::uint16_t& candidateCount(int x, int y) const {
     return candidate_count_[static_cast<std::size_t>(y >> kCandidateBlockShift) *
                                 candidate_blocks_x_ +
                             static_cast<std::size_t>(x >> kCandidateBlockShift)];
@@ -200,7 +200,7 @@ class KnowledgeMap {
   // The rule's cheap part fails for frontier cell (x, y): a final rejection.
   bool rejectedQuickly(std::size_t i, int x, int y) const;
   // Marks the rule failure of a candidate frontier cell.
-  void reject(std::size_t i, int x, int y);
+  void reject(std::size_t i, int x, int y) const;
   // Rejects the candidates in [x0, x1] x [y0, y1] that the cheap part of the rule fails.
   void rejectQuicklyIn(int x0, int x1, int y0, int y1);
 
