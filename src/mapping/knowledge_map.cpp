@@ -577,6 +577,7 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
 }
 
 bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
+  if (candidate_total_ == 0) return false;  // valid cells are candidates
   if (hint != nullptr && *hint < passage_.size() && isValidFrontier(*hint)) return true;
   for (const std::uint32_t i : frontier_) {
     if (!isValidFrontier(i)) continue;

@@ -166,10 +166,9 @@ inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
   if (kind == KnowledgeMap::kPassTraversable) return true;
   if (kind != KnowledgeMap::kPassThinCandidate || !cross_thin_unknown) return false;
   if (p & KnowledgeMap::kPassCrossable) return true;
-  // A valid frontier is a goal, never a cell to walk through.
-  return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
-             KnowledgeMap::kPassFrontier ||
-         !map.isValidFrontier(index);
+  // A thin candidate that is not crossable is a frontier cell the rule must be asked about:
+  // a valid frontier is a goal, never a cell to walk through.
+  return !map.isValidFrontier(index);
 }
 
 /// A window of candidate blocks (KnowledgeMap::candidatesInBlock): [bx0, bx0 + width) x
@@ -216,35 +215,29 @@ struct KnowledgeMapView {
   }
   /// The fast path of gridDijkstra for a cell 'c' whose 8 neighbours c + offset[k] all lie in
   /// the grid: bit k of 'traversable' and of 'goal' as traversable() and goal() would say.
-  /// One byte per neighbour and two table lookups; the valid-frontier rule runs only for
-  /// frontier cells it has not rejected yet.
+  /// One byte per neighbour; the valid-frontier rule runs only for frontier cells it has not
+  /// rejected yet.
   void neighbourMasks(std::uint32_t c, const std::ptrdiff_t* offset, unsigned& traversable,
                       unsigned& goal) const {
-    // By the low passage bits: 1 = traversable, and whether the rule must be asked.
-    static constexpr auto kTable = [] {
-      struct Tables {
-        std::uint8_t trav_cross[16], trav_known[16], ask[16];
+    // By the low passage bits: whether the rule must be asked. Traversable across thin
+    // unknown is the crossable bit; on known free space only, kind bits 01.
+    static constexpr auto kAsk = [] {
+      struct Table {
+        std::uint8_t ask[16];
       } t{};
-      for (unsigned p = 0; p < 16; ++p) {
-        const unsigned kind = p & KnowledgeMap::kPassKindMask;
-        const bool ask = (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
-                         KnowledgeMap::kPassFrontier;
-        t.ask[p] = ask ? 1 : 0;
-        t.trav_known[p] = kind == KnowledgeMap::kPassTraversable ? 1 : 0;
-        t.trav_cross[p] = kind == KnowledgeMap::kPassTraversable ||
-                                  (kind == KnowledgeMap::kPassThinCandidate && !ask)
-                              ? 1
-                              : 0;
-      }
+      for (unsigned p = 0; p < 16; ++p)
+        t.ask[p] = (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
+                           KnowledgeMap::kPassFrontier
+                       ? 1
+                       : 0;
       return t;
     }();
     unsigned p[8];
     unsigned all = 0xFFu, any = 0;
     for (int k = 0; k < 8; ++k) {
-      const unsigned byte = map->passage(static_cast<std::size_t>(c + offset[k]));
-      p[k] = byte & 15u;
-      all &= byte;
-      any |= byte;
+      p[k] = map->passage(static_cast<std::size_t>(c + offset[k]));
+      all &= p[k];
+      any |= p[k];
     }
     // Open space, the common case: every neighbour traversable (kind bits 01; across thin
     // unknown: crossable, which slivers between beams are too). Such cells are never goals.
@@ -256,11 +249,13 @@ struct KnowledgeMapView {
       goal = 0;
       return;
     }
-    const std::uint8_t* trav_table = cross_thin_unknown ? kTable.trav_cross : kTable.trav_known;
     unsigned t = 0, ask = 0;
     for (int k = 0; k < 8; ++k) {
-      t |= static_cast<unsigned>(trav_table[p[k]]) << k;
-      ask |= static_cast<unsigned>(kTable.ask[p[k]]) << k;
+      const bool trav = cross_thin_unknown ? (p[k] & KnowledgeMap::kPassCrossable) != 0
+                                           : (p[k] & KnowledgeMap::kPassKindMask) ==
+                                                 KnowledgeMap::kPassTraversable;
+      t |= static_cast<unsigned>(trav) << k;
+      ask |= static_cast<unsigned>(kAsk.ask[p[k] & 15u]) << k;
     }
     unsigned g = 0;
     while (ask) {

@@ -76,6 +76,14 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     ws.setReached(settled + out.queued);
     return out;
   };
+  // Cell 'c', popped at distance 'd', is next to goal cell 'frontier': the search ends.
+  auto found = [&](std::uint32_t c, std::uint32_t frontier, std::uint64_t d) {
+    out.found = true;
+    out.goal = c;
+    out.frontier = frontier;
+    out.scaled_distance = static_cast<std::uint32_t>(d);
+    return finish(d);
+  };
   // Distances are sums of 2378s and 3363s, so most buckets between two distances are empty.
   // One bit per non-empty bucket, and one summary bit per 64-bucket word, find the next
   // distance with two bit scans instead of a step through every empty bucket.
@@ -151,14 +159,11 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           unsigned goal = 0;
           view.neighbourMasks(c, offset, trav, goal);
           // Goal test first, so a goal cell's neighbours are not queued after it.
-          if (goal) {
-            out.found = true;
-            out.goal = c;
-            out.frontier = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
-                                                      offset[__builtin_ctz(goal)]);
-            out.scaled_distance = static_cast<std::uint32_t>(cur);
-            return finish(cur);
-          }
+          if (goal)
+            return found(c,
+                         static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
+                                                    offset[__builtin_ctz(goal)]),
+                         cur);
         }
       }
       if (!kHasMasks || !interior) {
@@ -176,13 +181,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         // never traversable, so an all-traversable neighbourhood needs no test.
         for (int k = 0; k < 8 && trav != 0xFFu; ++k) {
           const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-          if (inside[k] && !(trav >> k & 1u) && view.goal(n)) {
-            out.found = true;
-            out.goal = c;
-            out.frontier = n;
-            out.scaled_distance = static_cast<std::uint32_t>(cur);
-            return finish(cur);
-          }
+          if (inside[k] && !(trav >> k & 1u) && view.goal(n)) return found(c, n, cur);
         }
       }
       // Settled neighbours have dist <= cur < the new distance, so the test skips them too.
