@@ -409,7 +409,7 @@ bool Simulation::step() {
     ev.contact = contact_event_;
     ev.follow_failed = follow_failed_event_;
     ev.path_blocked = pathBlocked() || guard_blocked_event_;
-    ev.goal_explored = has_goal_ && goalFrontierExplored();
+    ev.goal_explored = has_goal_ && strategy_->watchesGoalFrontier() && goalFrontierExplored();
     ev.idle = !has_goal_ && !ev.scan_finished && !ev.goal_reached;
     ev.held_near_goal = held_near_goal_event_;
     const StrategyAction action = strategy_->decide({knowledge_, pose_, time_s_, ev});

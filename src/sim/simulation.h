@@ -62,8 +62,10 @@ class Simulation {
   const DijkstraWorkspace& lastSearch() const { return search_; }
   /// The last closest-frontier search's result.
   const FrontierSearchResult& lastPlan() const { return last_plan_; }
-  /// The goal and the frontier cell it aims at, if any.
+  /// The goal, if any.
   std::optional<Cell> goal() const { return has_goal_ ? std::optional<Cell>(goal_) : std::nullopt; }
+  /// The frontier cell the goal aims at, if any: the planned one, moved to the nearest valid
+  /// cell of its region once explored, for strategies that watch it.
   std::optional<Cell> goalFrontier() const {
     return has_goal_ ? std::optional<Cell>(goal_frontier_) : std::nullopt;
   }

@@ -35,6 +35,7 @@ class FrontierStrategy final : public Strategy {
     if (e.goal_explored && policy_.replan_when_explored) return StrategyAction::Replan;
     return StrategyAction::Continue;
   }
+  bool watchesGoalFrontier() const override { return policy_.replan_when_explored; }
 
  private:
   std::string id_;

@@ -79,6 +79,10 @@ class Strategy {
   virtual ReplanReason replanReason(const StrategyEvents& events) const;
   /// True if the robot is driven from outside (an operator), not by planned paths.
   virtual bool manual() const { return false; }
+  /// True if decide() reads events.goal_explored. Watching the goal's frontier costs a look
+  /// at its region every tick; a strategy that keeps going to its goal anyway says false,
+  /// and events.goal_explored stays false for it.
+  virtual bool watchesGoalFrontier() const { return true; }
 };
 
 /// Makes a new strategy instance (each run owns its own).
