@@ -92,6 +92,8 @@ class KnowledgeMap {
   /// the radius whose block is not fully unknown (thin unknown unless a valid frontier), else
   /// 0; kPassFrontier is or-ed in for frontier cells (and the bits below).
   std::uint8_t passage(std::size_t index) const { return passage_[index]; }
+  /// The passage bytes, row-major (for word-wide reads of a neighbourhood).
+  const std::uint8_t* passageData() const { return passage_.data(); }
   static constexpr std::uint8_t kPassTraversable = 1;
   static constexpr std::uint8_t kPassThinCandidate = 2;
   static constexpr std::uint8_t kPassKindMask = 3;

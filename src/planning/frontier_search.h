@@ -1,7 +1,9 @@
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -212,6 +214,27 @@ struct KnowledgeMapView {
   }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);
+  }
+  /// The fastest path of gridDijkstra, for a cell 'c' whose 8 neighbours lie in the grid (of
+  /// width 'w'): true if all 8 are crossable (then none is a goal), read as three words.
+  /// Planning across thin unknown only (else false: neighbourMasks decides).
+  bool openAround(std::uint32_t c, std::ptrdiff_t w) const {
+    if (!cross_thin_unknown) return false;
+    // Bytes c-w-1..c-w+2, c-1..c+2 and c+w-2..c+w+1: all inside the grid for such a cell
+    // (the last row's load ends at c+w+1, not c+w+2, which may lie past the grid).
+    const std::uint8_t* p = map->passageData() + c;
+    std::uint32_t up, mid, down;
+    std::memcpy(&up, p - w - 1, 4);
+    std::memcpy(&mid, p - 1, 4);
+    std::memcpy(&down, p + w - 2, 4);
+    constexpr std::uint32_t X = KnowledgeMap::kPassCrossable;
+    if constexpr (std::endian::native == std::endian::little) {
+      const std::uint32_t all = up & (down >> 8) & (mid | X << 8);
+      return (all & (X | X << 8 | X << 16)) == (X | X << 8 | X << 16);
+    } else {
+      const std::uint32_t all = up & (down << 8) & (mid | X << 16);
+      return (all & (X << 24 | X << 16 | X << 8)) == (X << 24 | X << 16 | X << 8);
+    }
   }
   /// The fast path of gridDijkstra for a cell 'c' whose 8 neighbours c + offset[k] all lie in
   /// the grid: bit k of 'traversable' and of 'goal' as traversable() and goal() would say.

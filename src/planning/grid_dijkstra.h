@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -36,6 +37,25 @@ struct GridSearchOutcome {
   std::size_t beyond_bound = 0;
 };
 
+/// Division of 32-bit cell indices by a fixed grid width with one multiplication (the
+/// search's row of a cell): m = ceil(2^(32 + l) / w) with 2^(l - 1) < w <= 2^l gives
+/// floor(c m / 2^(32 + l)) = floor(c / w) for every 32-bit c (Granlund and Montgomery 1994).
+class RowOfIndex {
+ public:
+  explicit RowOfIndex(std::uint32_t width) {
+    l_ = width > 1 ? 32 - static_cast<unsigned>(__builtin_clz(width - 1)) : 0;
+    m_ = static_cast<std::uint64_t>(((Wide{1} << (32 + l_)) + width - 1) / width);
+  }
+  std::uint32_t operator()(std::uint32_t c) const {
+    return static_cast<std::uint32_t>((Wide{c} * m_) >> (32 + l_));
+  }
+
+ private:
+  __extension__ typedef unsigned __int128 Wide;
+  std::uint64_t m_ = 0;  // up to 33 bits
+  unsigned l_ = 0;
+};
+
 /// The 8 grid directions in a fixed order: E, N, W, S, NE, NW, SW, SE.
 struct GridDirection {
   int dx, dy;
@@ -61,7 +81,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
                                     stride + 1, stride - 1, -stride - 1, -stride + 1};
   // Hot state in locals: stores into the distance array may alias members of 'ws'.
   std::uint32_t* const dist = ws.distances();
-  const double inv_w = 1.0 / static_cast<double>(w);
+  const RowOfIndex row_of(static_cast<std::uint32_t>(w));  // no division per cell
   std::size_t settled = 0;
   int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
   int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
@@ -119,6 +139,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   constexpr bool kHasBound = requires(std::uint64_t d) {
     view.beyondBound(x_lo, y_lo, d);
   };
+  // Views that can tell an all-traversable neighbourhood at once (KnowledgeMapView).
+  constexpr bool kHasOpen = requires(std::ptrdiff_t s) {
+    { view.openAround(start, s) } -> std::convertible_to<bool>;
+  };
   std::size_t b = 0;  // bucket of distance 'cur'
   for (std::uint64_t cur = 0;;) {
     DijkstraWorkspace::Bucket& bucket = ws.bucket(b);
@@ -131,15 +155,13 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     DijkstraWorkspace::Bucket& q_diag = ws.bucket(b_diag);
     const std::uint64_t d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
     const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
+    const bool both_fit = orth_fits && diag_fits;
     while (bucket.count != 0) {
       const std::uint32_t c = bucket.cells[--bucket.count];
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
 
-      // c / w by a multiplication (exact after the correction): no division per cell.
-      int y = static_cast<int>(static_cast<double>(c) * inv_w);
-      if (static_cast<std::int64_t>(y) * w > static_cast<std::int64_t>(c)) --y;
-      if (static_cast<std::int64_t>(y + 1) * w <= static_cast<std::int64_t>(c)) ++y;
+      const int y = static_cast<int>(row_of(c));
       const int x =
           static_cast<int>(c - static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(w));
       // A bounded search does not expand cells too far from every goal (they stay queued).
@@ -152,7 +174,37 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       ++settled;
       x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
-      const bool interior = x > 0 && y > 0 && x < w - 1 && y < h - 1;
+      const bool interior = static_cast<unsigned>(x - 1) < static_cast<unsigned>(w - 2) &&
+                            static_cast<unsigned>(y - 1) < static_cast<unsigned>(h - 2);
+      // Branch-free relaxation of neighbours first..first+3 (bit k of 'allowed': may step
+      // there): whether a neighbour improves is data-dependent and poorly predicted, so store
+      // each candidate and keep it by advancing the count by 0 or 1. Interior cells have all
+      // 8 neighbours on the grid, so every load is in bounds.
+      auto relaxFour = [&](DijkstraWorkspace::Bucket& q, int first, unsigned allowed,
+                           std::uint64_t d) {
+        q.reserve(4);
+        const auto dd = static_cast<std::uint32_t>(d);
+        std::uint32_t* const qc = q.cells.data();
+        std::size_t count = q.count;
+        for (int k = 0; k < 4; ++k) {
+          const auto n =
+              static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[first + k]);
+          const std::uint32_t old = dist[n];
+          const bool better = ((allowed >> k) & 1u) != 0 && dd < old;
+          dist[n] = better ? dd : old;
+          qc[count] = n;
+          count += better ? 1 : 0;
+        }
+        q.count = count;
+      };
+      if constexpr (kHasOpen) {
+        // Open space, the common case: all 8 neighbours traversable, none a goal.
+        if (interior && both_fit && view.openAround(c, stride)) {
+          relaxFour(q_orth, 0, 15u, d_orth);
+          relaxFour(q_diag, 4, 15u, d_diag);
+          continue;
+        }
+      }
       unsigned trav = 0;  // bit k: neighbour k traversable
       if constexpr (kHasMasks) {
         if (interior) {
@@ -190,35 +242,9 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       const unsigned corner_free = ((o & (o >> 1)) & 1u) | (((o >> 1) & (o >> 2)) & 1u) << 1 |
                                    (((o >> 2) & (o >> 3)) & 1u) << 2 | ((o & (o >> 3)) & 1u) << 3;
       const unsigned diag = (trav >> 4) & corner_free;
-      if (interior && orth_fits && diag_fits) {
-        // Branch-free relaxation: whether a neighbour improves is data-dependent and poorly
-        // predicted, so store each candidate and keep it by advancing the count by 0 or 1.
-        // Interior cells have all 8 neighbours on the grid, so every load is in bounds.
-        q_orth.reserve(4);
-        q_diag.reserve(4);
-        const auto d_o = static_cast<std::uint32_t>(d_orth);
-        const auto d_d = static_cast<std::uint32_t>(d_diag);
-        std::uint32_t* const qo = q_orth.cells.data();
-        std::uint32_t* const qd = q_diag.cells.data();
-        std::size_t no = q_orth.count, nd = q_diag.count;
-        for (int k = 0; k < 4; ++k) {
-          const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-          const std::uint32_t old = dist[n];
-          const bool better = ((o >> k) & 1u) != 0 && d_o < old;
-          dist[n] = better ? d_o : old;
-          qo[no] = n;
-          no += better ? 1 : 0;
-        }
-        for (int k = 0; k < 4; ++k) {
-          const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[4 + k]);
-          const std::uint32_t old = dist[n];
-          const bool better = ((diag >> k) & 1u) != 0 && d_d < old;
-          dist[n] = better ? d_d : old;
-          qd[nd] = n;
-          nd += better ? 1 : 0;
-        }
-        q_orth.count = no;
-        q_diag.count = nd;
+      if (interior && both_fit) {
+        relaxFour(q_orth, 0, o, d_orth);
+        relaxFour(q_diag, 4, diag, d_diag);
         continue;
       }
       for (unsigned m = o; m; m &= m - 1) {

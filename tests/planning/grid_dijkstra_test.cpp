@@ -39,6 +39,24 @@ void expectValidPath(const GridMask& m, const std::vector<Cell>& path) {
   }
 }
 
+TEST(RowOfIndex, DividesEveryIndexExactly) {
+  // Widths around powers of two and odd ones; indices near multiples of the width (where an
+  // inexact reciprocal would be off by one) and up to the largest 32-bit value.
+  std::mt19937 rng(7);
+  for (const std::uint32_t w : {1u, 2u, 3u, 7u, 255u, 256u, 257u, 1000u, 2411u, 4095u, 4096u, 4097u,
+                                65535u, 65536u, 1u << 20, 4294967295u}) {
+    const RowOfIndex row(w);
+    for (int i = 0; i < 20000; ++i) {
+      const std::uint64_t q = rng() % (std::uint64_t{4294967295u} / w + 1);
+      for (const std::uint64_t c : {q * w, q * w + w - 1, q * w + rng() % w}) {
+        if (c > 4294967295u) continue;
+        ASSERT_EQ(row(static_cast<std::uint32_t>(c)), c / w) << "c=" << c << " w=" << w;
+      }
+    }
+    EXPECT_EQ(row(4294967295u), 4294967295u / w);
+  }
+}
+
 TEST(GridDijkstra, StraightCorridorStopsAtCellBesideFrontier) {
   GridMask m(6, 1);
   m.setGoal({5, 0});
