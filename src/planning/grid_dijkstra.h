@@ -104,33 +104,17 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     out.scaled_distance = static_cast<std::uint32_t>(d);
     return finish(d);
   };
-  // Distances are sums of 2378s and 3363s, so most buckets between two distances are empty.
-  // One bit per non-empty bucket, and one summary bit per 64-bucket word, find the next
-  // distance with two bit scans instead of a step through every empty bucket.
+  // Distances are sums of 2378s and 3363s, so most buckets between two distances are empty,
+  // and the next distance is found without looking at them: a level (distance) popped at
+  // 'cur' can only fill the buckets of cur + O and cur + D, and levels are popped in
+  // increasing order, so the levels that received an orthogonal step form an increasing
+  // sequence, and so do those that received a diagonal one. Two FIFO rings of levels; the
+  // next level is the smaller head (a level in both is popped from both).
   constexpr std::size_t K = DijkstraWorkspace::kBucketCount;
-  constexpr std::size_t kWords = (K + 63) / 64;
-  static_assert(kWords <= 64, "the summary word holds one bit per bucket word");
-  std::uint64_t nonempty[kWords] = {};
-  std::uint64_t summary = 0;
-  auto markBucket = [&](std::size_t k) {
-    nonempty[k >> 6] |= std::uint64_t{1} << (k & 63);
-    summary |= std::uint64_t{1} << (k >> 6);
-  };
-  auto clearBucket = [&](std::size_t k) {
-    nonempty[k >> 6] &= ~(std::uint64_t{1} << (k & 63));
-    if (nonempty[k >> 6] == 0) summary &= ~(std::uint64_t{1} << (k >> 6));
-  };
-  // The first non-empty bucket cyclically after 'k' (which is empty); live entries span less
-  // than K distances, so cyclic order is distance order.
-  auto nextBucket = [&](std::size_t k) {
-    const std::size_t wk = k >> 6;
-    const std::uint64_t here = nonempty[wk] & (~std::uint64_t{0} << (k & 63));
-    if (here) return (wk << 6) + static_cast<std::size_t>(__builtin_ctzll(here));
-    const std::uint64_t later = wk + 1 < 64 ? summary & (~std::uint64_t{0} << (wk + 1)) : 0;
-    const std::size_t wn = static_cast<std::size_t>(__builtin_ctzll(later ? later : summary));
-    return (wn << 6) + static_cast<std::size_t>(__builtin_ctzll(nonempty[wn]));
-  };
-  markBucket(0);
+  constexpr std::uint32_t kRing = 4096;  // > the levels in flight: at most K per ring
+  static_assert(kRing > K);
+  std::uint32_t orth_levels[kRing], diag_levels[kRing];
+  std::uint32_t orth_head = 0, orth_tail = 0, diag_head = 0, diag_tail = 0;
   // Views that can classify a whole interior neighbourhood at once (KnowledgeMapView).
   constexpr bool kHasMasks = requires(unsigned m) {
     view.neighbourMasks(start, offset, m, m);
@@ -270,13 +254,20 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         q_diag.push(n);
       }
     }
-    clearBucket(b);
-    if (!q_orth.empty()) markBucket(b_orth);
-    if (!q_diag.empty()) markBucket(b_diag);
-    if (summary == 0) break;
-    const std::size_t nb = nextBucket(b);
-    cur += (nb + K - b) % K;
-    b = nb;
+    // A bucket filled before this level (from the other kind of step) is listed already;
+    // listing it again is harmless (the smaller head pops both).
+    if (!q_orth.empty()) orth_levels[orth_tail++ % kRing] = static_cast<std::uint32_t>(d_orth);
+    if (!q_diag.empty()) diag_levels[diag_tail++ % kRing] = static_cast<std::uint32_t>(d_diag);
+    const bool any_orth = orth_head != orth_tail, any_diag = diag_head != diag_tail;
+    if (!any_orth && !any_diag) break;
+    const std::uint32_t next_orth = any_orth ? orth_levels[orth_head % kRing] : kUnreachedDistance;
+    const std::uint32_t next_diag = any_diag ? diag_levels[diag_head % kRing] : kUnreachedDistance;
+    const std::uint32_t next = std::min(next_orth, next_diag);
+    orth_head += next_orth == next ? 1 : 0;
+    diag_head += next_diag == next ? 1 : 0;
+    b += next - cur;
+    if (b >= K) b -= K;
+    cur = next;
   }
   return finish(0);
 }
