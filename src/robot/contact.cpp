@@ -46,6 +46,57 @@ void discCells(const GridGeometry& g, Vec2 center, double radius_m, DiscCells& o
     out.rows.push_back(discRowOverlap(g, center, radius_m, y));
 }
 
+void discCellsNear(const GridGeometry& g, Vec2 center, double radius_m, const DiscCells& near,
+                   DiscCells& out) {
+  if (near.radius_m != radius_m || near.rows.empty()) {
+    discCells(g, center, radius_m, out);
+    return;
+  }
+  out.center = center;
+  out.radius_m = radius_m;
+  out.rows.clear();
+  if (!(radius_m > 0.0)) return;
+  const double res = g.resolution;
+  const double r2 = radius_m * radius_m;
+  out.row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
+  const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
+  for (int y = out.row_lo; y <= row_hi; ++y) {
+    const CellRun was = near.row(y);
+    const double dy2 = gap(center.y, g.origin_y + y * res, res);
+    auto overlaps = [&](int x) { return gap(center.x, g.origin_x + x * res, res) + dy2 < r2; };
+    // A row's overlapping cells are one run (a disc meets a row of squares in an interval):
+    // from a cell inside it, step each end out while the next cell overlaps. Without one
+    // (the row was or has become empty, or moved off its old cells), from scratch.
+    int seed = was.empty() ? 0 : (was.lo + was.hi) / 2;
+    if (was.empty() || dy2 >= r2 || !overlaps(seed)) {
+      if (!was.empty() && dy2 < r2 && overlaps(was.lo)) {
+        seed = was.lo;
+      } else if (!was.empty() && dy2 < r2 && overlaps(was.hi)) {
+        seed = was.hi;
+      } else {
+        out.rows.push_back(discRowOverlap(g, center, radius_m, y));
+        continue;
+      }
+    }
+    CellRun run{seed, seed};
+    if (overlaps(was.lo)) {
+      run.lo = std::min(run.lo, was.lo);
+      while (overlaps(run.lo - 1)) --run.lo;
+    } else {
+      run.lo = was.lo + 1;
+      while (!overlaps(run.lo)) ++run.lo;
+    }
+    if (overlaps(was.hi)) {
+      run.hi = std::max(run.hi, was.hi);
+      while (overlaps(run.hi + 1)) ++run.hi;
+    } else {
+      run.hi = was.hi - 1;
+      while (!overlaps(run.hi)) --run.hi;
+    }
+    out.rows.push_back(run);
+  }
+}
+
 bool discOverlapsOccupied(const TruthMap& truth, const DiscCells& disc) {
   const GridGeometry& g = truth.geometry();
   const auto* cells = reinterpret_cast<const unsigned char*>(truth.data().data());

@@ -42,6 +42,12 @@ struct DiscCells {
 /// Fills 'out' with the cells of the disc (reusing its memory).
 void discCells(const GridGeometry& geometry, Vec2 center, double radius_m, DiscCells& out);
 
+/// discCells, the same rows, found from those of 'near' (a disc of the same radius close by,
+/// such as the body one tick earlier): each row's ends move from near's by the exact test,
+/// a cell at a time, instead of being found from scratch. 'near' must not be 'out'.
+void discCellsNear(const GridGeometry& geometry, Vec2 center, double radius_m,
+                   const DiscCells& near, DiscCells& out);
+
 /// Calls f(y, run) for each run of cells of 'to' that 'from' does not cover (at most two a
 /// row; not clipped to any grid) until f returns true; returns whether it did.
 template <class F>

@@ -318,7 +318,8 @@ const DiscCells& Simulation::bodyNow() {
 const DiscCells& Simulation::bodyNext(const Pose2& next) {
   if (next.x == pose_.x && next.y == pose_.y) return bodyNow();
   if (body_next_.center.x != next.x || body_next_.center.y != next.y || body_next_.rows.empty())
-    discCells(world_->truth.geometry(), {next.x, next.y}, config_.robot.radius_m, body_next_);
+    discCellsNear(world_->truth.geometry(), {next.x, next.y}, config_.robot.radius_m, bodyNow(),
+                  body_next_);
   return body_next_;
 }
 

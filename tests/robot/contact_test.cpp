@@ -142,5 +142,42 @@ TEST(Contact, NewlyCoveredCellsDecideForABodyThatTouchesNothing) {
   EXPECT_GT(moves - contacts, 100);
 }
 
+// The rows found from a nearby disc's are the rows found from scratch: small moves (the
+// body from tick to tick), moves across several cells, other radii, odd origins.
+TEST(Contact, DiscCellsFromANearbyDiscAreTheDiscCells) {
+  std::mt19937_64 rng(5);
+  auto uniform = [&](double a, double b) { return uniformIn(rng, a, b); };
+  for (const double res : {0.01, 0.05}) {
+    GridGeometry g;
+    g.resolution = res;
+    g.width = 400;
+    g.height = 300;
+    g.origin_x = -0.37;
+    g.origin_y = 0.113;
+    DiscCells near, expected, got;
+    for (int k = 0; k < 3000; ++k) {
+      const double r = k % 7 == 0 ? uniform(0.001, 0.05) : uniform(0.05, 0.4);
+      const Vec2 a{uniform(-1.0, 4.0), uniform(-0.5, 3.5)};
+      const double step = k % 3 == 0 ? 0.02 : k % 3 == 1 ? 3.0 * res : 0.5;
+      const Vec2 b{a.x + uniform(-step, step), a.y + uniform(-step, step)};
+      discCells(g, a, r, near);
+      discCells(g, b, r, expected);
+      discCellsNear(g, b, r, near, got);
+      ASSERT_EQ(got.row_lo, expected.row_lo);
+      ASSERT_EQ(got.rows.size(), expected.rows.size());
+      for (std::size_t i = 0; i < got.rows.size(); ++i) {
+        ASSERT_EQ(got.rows[i].empty(), expected.rows[i].empty()) << "row " << i << " k " << k;
+        if (expected.rows[i].empty()) continue;
+        ASSERT_EQ(got.rows[i].lo, expected.rows[i].lo) << "row " << i << " k " << k;
+        ASSERT_EQ(got.rows[i].hi, expected.rows[i].hi) << "row " << i << " k " << k;
+      }
+      // Another radius: from scratch, the same rows.
+      discCellsNear(g, b, r * 1.5, near, got);
+      discCells(g, b, r * 1.5, expected);
+      ASSERT_EQ(got.rows.size(), expected.rows.size());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace exsim
