@@ -10,7 +10,7 @@ namespace {
 
 // Squared distance from p to the interval [a, a + len] (0 inside).
 double gap(double p, double a, double len) {
-  const double d = std::max({a - p, 0.0, p - (a + len)});
+  const double d = std::max(std::max(a - p, p - (a + len)), 0.0);
   return d * d;
 }
 
@@ -65,32 +65,28 @@ void discCellsNear(const GridGeometry& g, Vec2 center, double radius_m, const Di
     const double dy2 = gap(center.y, g.origin_y + y * res, res);
     auto overlaps = [&](int x) { return gap(center.x, g.origin_x + x * res, res) + dy2 < r2; };
     // A row's overlapping cells are one run (a disc meets a row of squares in an interval):
-    // from a cell inside it, step each end out while the next cell overlaps. Without one
-    // (the row was or has become empty, or moved off its old cells), from scratch.
-    int seed = was.empty() ? 0 : (was.lo + was.hi) / 2;
-    if (was.empty() || dy2 >= r2 || !overlaps(seed)) {
-      if (!was.empty() && dy2 < r2 && overlaps(was.lo)) {
-        seed = was.lo;
-      } else if (!was.empty() && dy2 < r2 && overlaps(was.hi)) {
-        seed = was.hi;
-      } else {
-        out.rows.push_back(discRowOverlap(g, center, radius_m, y));
-        continue;
-      }
+    // an old end that still overlaps steps outwards while the next cell does; one that no
+    // longer does steps inwards to the first that does. With neither end in the run (the row
+    // was or has become empty, or moved off its old cells), from scratch.
+    const bool lo_in = !was.empty() && dy2 < r2 && overlaps(was.lo);
+    const bool hi_in = !was.empty() && dy2 < r2 && overlaps(was.hi);
+    if (!lo_in && !hi_in) {
+      out.rows.push_back(discRowOverlap(g, center, radius_m, y));
+      continue;
     }
-    CellRun run{seed, seed};
-    if (overlaps(was.lo)) {
-      run.lo = std::min(run.lo, was.lo);
+    CellRun run;
+    if (lo_in) {
+      run.lo = was.lo;
       while (overlaps(run.lo - 1)) --run.lo;
     } else {
-      run.lo = was.lo + 1;
+      run.lo = was.lo + 1;  // was.lo lies left of the run, whose cell was.hi is
       while (!overlaps(run.lo)) ++run.lo;
     }
-    if (overlaps(was.hi)) {
-      run.hi = std::max(run.hi, was.hi);
+    if (hi_in) {
+      run.hi = was.hi;
       while (overlaps(run.hi + 1)) ++run.hi;
     } else {
-      run.hi = was.hi - 1;
+      run.hi = was.hi - 1;  // was.hi lies right of the run, whose cell was.lo is
       while (!overlaps(run.hi)) --run.hi;
     }
     out.rows.push_back(run);
