@@ -100,6 +100,18 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     block_row_of_y_.resize(geometry.height);
     for (int y = 0; y < geometry.height; ++y)
       block_row_of_y_[y] = static_cast<std::uint32_t>(y / block_);
+    // Blocks [ceil(s / B), floor((s + square_) / B) - 1] lie wholly in [s, s + square_ - 1].
+    auto spans = [this](int size, std::vector<BlockSpan>& out) {
+      out.resize(static_cast<std::size_t>(std::max(0, size - square_ + 1)));
+      for (std::size_t s = 0; s < out.size(); ++s) {
+        const auto lo = static_cast<std::uint32_t>((static_cast<int>(s) + block_ - 1) / block_);
+        const int end = (static_cast<int>(s) + square_) / block_;  // exclusive
+        out[s] = {lo, end > 0 ? static_cast<std::uint32_t>(end - 1) : 0u};
+        if (end <= static_cast<int>(lo)) out[s] = {1u, 0u};
+      }
+    };
+    spans(geometry.width, square_blocks_x_);
+    spans(geometry.height, square_blocks_y_);
     // A block cut by the border is never full, so its cells are thin candidates from the start.
     const std::uint32_t full = static_cast<std::uint32_t>(block_) * block_;
     for (int by = 0; by < blocks_y_; ++by) {
@@ -200,7 +212,7 @@ bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
   for (int q = 0; q < 4; ++q) {
     const int x_lo = (q & 1) ? x - b + 1 : x, y_lo = (q & 2) ? y - b + 1 : y;
     if (x_lo < 0 || y_lo < 0 || x_lo + b - 1 >= w || y_lo + b - 1 >= h) continue;
-    if (anyFullBlock(x_lo, x_lo + b - 1, y_lo, y_lo + b - 1)) return false;
+    if (anyFullBlockInSquare(x_lo, y_lo)) return false;
   }
   return true;
 }
@@ -487,24 +499,15 @@ bool KnowledgeMap::blockTest(int x, int y) const {
   return false;
 }
 
-bool KnowledgeMap::anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const {
-  // Blocks lying wholly inside [x_lo, x_hi] x [y_lo, y_hi], from the lookup tables (no
-  // division); a partial block at the far border can be included: it is never full.
-  auto first = [&](const std::vector<std::uint32_t>& of, int lo) {
-    const int b = static_cast<int>(of[lo]);
-    return b * block_ == lo ? b : b + 1;
-  };
-  auto last = [&](const std::vector<std::uint32_t>& of, int hi, int count) {
-    return hi + 1 < static_cast<int>(of.size()) ? static_cast<int>(of[hi + 1]) - 1 : count - 1;
-  };
-  const int bx0 = first(block_of_x_, x_lo), bx1 = last(block_of_x_, x_hi, blocks_x_);
-  const int by0 = first(block_row_of_y_, y_lo), by1 = last(block_row_of_y_, y_hi, blocks_y_);
+bool KnowledgeMap::anyFullBlockInSquare(int x_lo, int y_lo) const {
+  const BlockSpan sx = square_blocks_x_[static_cast<std::size_t>(x_lo)];
+  const BlockSpan sy = square_blocks_y_[static_cast<std::size_t>(y_lo)];
   const std::uint32_t full =
       static_cast<std::uint32_t>(block_) * static_cast<std::uint32_t>(block_);
-  for (int by = by0; by <= by1; ++by) {
-    for (int bx = bx0; bx <= bx1; ++bx) {
-      if (block_unknown_[static_cast<std::size_t>(by) * blocks_x_ + bx] == full) return true;
-    }
+  for (std::uint32_t by = sy.lo; by <= sy.hi; ++by) {
+    const std::uint32_t* row = block_unknown_.data() + static_cast<std::size_t>(by) * blocks_x_;
+    for (std::uint32_t bx = sx.lo; bx <= sx.hi; ++bx)
+      if (row[bx] == full) return true;
   }
   return false;
 }
@@ -520,7 +523,7 @@ bool KnowledgeMap::squareTest(int x, int y) const {
     const int y_lo = qy > 0 ? y : y - b + 1, y_hi = y_lo + b - 1;
     // Cells outside the grid count as known: the square must fit.
     if (x_lo < 0 || y_lo < 0 || x_hi >= w || y_hi >= h) continue;
-    if (!anyFullBlock(x_lo, x_hi, y_lo, y_hi)) continue;
+    if (!anyFullBlockInSquare(x_lo, y_lo)) continue;
     // Rows nearest the frontier cell first: a sliver fails on its first rows.
     bool ok = true;
     for (int k = 0; k < b && ok; ++k) {

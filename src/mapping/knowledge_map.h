@@ -198,7 +198,6 @@ class KnowledgeMap {
   void stampObstacle(int x, int y);
   bool blockTest(int x, int y) const;
   bool squareTest(int x, int y) const;
-  bool anyFullBlock(int x_lo, int x_hi, int y_lo, int y_hi) const;
   // The rule's cheap part fails for frontier cell (x, y): a final rejection.
   bool rejectedQuickly(std::size_t i, int x, int y) const;
   // Marks the rule failure of a candidate frontier cell.
@@ -254,6 +253,13 @@ class KnowledgeMap {
   void addFullNear(int bx, int by, int delta);
   std::vector<std::uint32_t> block_of_x_;
   std::vector<std::uint32_t> block_row_of_y_;
+  // The whole blocks along one axis of the square [s, s + square_ - 1], for each start s.
+  struct BlockSpan {
+    std::uint32_t lo, hi;  // lo > hi: none
+  };
+  std::vector<BlockSpan> square_blocks_x_, square_blocks_y_;
+  // anyFullBlock for the square of side square_ with corner (x_lo, y_lo), inside the grid.
+  bool anyFullBlockInSquare(int x_lo, int y_lo) const;
   std::size_t free_count_ = 0;
   std::size_t occupied_count_ = 0;
   std::uint64_t blocked_version_ = 0;
