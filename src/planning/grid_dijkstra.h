@@ -140,6 +140,9 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     const std::uint64_t d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
     const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
     const bool both_fit = orth_fits && diag_fits;
+    // Each cell popped here queues at most 4 cells in each: room for all, once per level.
+    q_orth.reserve(4 * bucket.count);
+    q_diag.reserve(4 * bucket.count);
     while (bucket.count != 0) {
       const std::uint32_t c = bucket.cells[--bucket.count];
       // A cell is queued again when its distance improves; the older entry is stale.
@@ -166,7 +169,6 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       // 8 neighbours on the grid, so every load is in bounds.
       auto relaxFour = [&](DijkstraWorkspace::Bucket& q, int first, unsigned allowed,
                            std::uint64_t d) {
-        q.reserve(4);
         const auto dd = static_cast<std::uint32_t>(d);
         std::uint32_t* const qc = q.cells.data();
         std::size_t count = q.count;
