@@ -65,6 +65,7 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
   const double res = g.resolution;
   const int n = std::max(1, static_cast<int>(std::ceil(piece.length / (0.25 * res))));
   const double half = piece.length / (2.0 * n) + 1e-9 * res;
+  const double inv_res = 1.0 / res;
   int last[4] = {1, 0, 1, 0};  // empty range: nothing checked yet
   // A line's direction once, not per sample (the same arithmetic as segmentAt's).
   const bool line = piece.curvature == 0.0;
@@ -74,10 +75,10 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
     const double t = (k + 0.5) * piece.length / n;
     const Vec2 m = line ? Vec2{piece.start.x + t * cos_h, piece.start.y + t * sin_h}
                         : segmentAt(piece, t).position;
-    const int x0 = static_cast<int>(std::floor((m.x - half - g.origin_x) / res));
-    const int x1 = static_cast<int>(std::floor((m.x + half - g.origin_x) / res));
-    const int y0 = static_cast<int>(std::floor((m.y - half - g.origin_y) / res));
-    const int y1 = static_cast<int>(std::floor((m.y + half - g.origin_y) / res));
+    const int x0 = static_cast<int>(std::floor((m.x - half - g.origin_x) * inv_res));
+    const int x1 = static_cast<int>(std::floor((m.x + half - g.origin_x) * inv_res));
+    const int y0 = static_cast<int>(std::floor((m.y - half - g.origin_y) * inv_res));
+    const int y1 = static_cast<int>(std::floor((m.y + half - g.origin_y) * inv_res));
     if (x0 == last[0] && x1 == last[1] && y0 == last[2] && y1 == last[3]) continue;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
