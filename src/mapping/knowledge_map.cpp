@@ -112,6 +112,9 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     };
     spans(geometry.width, square_blocks_x_);
     spans(geometry.height, square_blocks_y_);
+    single_block_spans_ = true;
+    for (const auto* v : {&square_blocks_x_, &square_blocks_y_})
+      for (const BlockSpan& sp : *v) single_block_spans_ = single_block_spans_ && sp.lo == sp.hi;
     // A block cut by the border is never full, so its cells are thin candidates from the start.
     const std::uint32_t full = static_cast<std::uint32_t>(block_) * block_;
     for (int by = 0; by < blocks_y_; ++by) {
@@ -209,6 +212,23 @@ bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
     return true;
   if (!config_.frontier.exact_unknown_square) return !blockTest(x, y);
   const int b = square_, w = geometry_.width, h = geometry_.height;
+  if (single_block_spans_) {
+    // Each square side holds exactly one whole block: the four squares hold at most four
+    // blocks, one lookup each.
+    const std::uint32_t full =
+        static_cast<std::uint32_t>(block_) * static_cast<std::uint32_t>(block_);
+    const bool right = x + b - 1 < w, left = x - b + 1 >= 0;
+    const bool up = y + b - 1 < h, down = y - b + 1 >= 0;
+    const std::uint32_t bx_r = right ? square_blocks_x_[static_cast<std::size_t>(x)].lo : 0;
+    const std::uint32_t bx_l = left ? square_blocks_x_[static_cast<std::size_t>(x - b + 1)].lo : 0;
+    auto fullIn = [&](std::uint32_t by) {
+      const std::uint32_t* row = block_unknown_.data() + static_cast<std::size_t>(by) * blocks_x_;
+      return (right && row[bx_r] == full) || (left && row[bx_l] == full);
+    };
+    if (up && fullIn(square_blocks_y_[static_cast<std::size_t>(y)].lo)) return false;
+    if (down && fullIn(square_blocks_y_[static_cast<std::size_t>(y - b + 1)].lo)) return false;
+    return true;
+  }
   for (int q = 0; q < 4; ++q) {
     const int x_lo = (q & 1) ? x - b + 1 : x, y_lo = (q & 2) ? y - b + 1 : y;
     if (x_lo < 0 || y_lo < 0 || x_lo + b - 1 >= w || y_lo + b - 1 >= h) continue;
