@@ -71,7 +71,10 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
   const bool line = piece.curvature == 0.0;
   const double cos_h = line ? std::cos(piece.start_heading) : 0.0;
   const double sin_h = line ? std::sin(piece.start_heading) : 0.0;
-  for (int k = 0; k < n; ++k) {
+  // From the far end back: a probe of the line-of-sight search fails beyond the part that
+  // an earlier, shorter probe found clear, so it fails sooner this way (the answer is the
+  // same in any order).
+  for (int k = n - 1; k >= 0; --k) {
     const double t = (k + 0.5) * piece.length / n;
     const Vec2 m = line ? Vec2{piece.start.x + t * cos_h, piece.start.y + t * sin_h}
                         : segmentAt(piece, t).position;
