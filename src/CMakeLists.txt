@@ -12,6 +12,10 @@ function(exsim_module name)
   target_include_directories(exsim_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(exsim_${name} PUBLIC ${M_DEPS} PRIVATE exsim_warnings ${M_PRIVATE_DEPS})
   set_target_properties(exsim_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # PIC code may have its functions interposed by default (GCC), which keeps GCC from
+  # inlining a module's own functions into each other; nothing here is meant to be replaced.
+  target_compile_options(exsim_${name} PRIVATE
+                         $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endfunction()
 
 exsim_module(grid PRIVATE_DEPS yaml-cpp PNG::PNG nlohmann_json::nlohmann_json)
