@@ -74,14 +74,17 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
   // From the far end back: a probe of the line-of-sight search fails beyond the part that
   // an earlier, shorter probe found clear, so it fails sooner this way (the answer is the
   // same in any order).
+  const double step = piece.length / n;
+  const double lo_x = g.origin_x + half, hi_x = g.origin_x - half;
+  const double lo_y = g.origin_y + half, hi_y = g.origin_y - half;
   for (int k = n - 1; k >= 0; --k) {
-    const double t = (k + 0.5) * piece.length / n;
+    const double t = (k + 0.5) * step;
     const Vec2 m = line ? Vec2{piece.start.x + t * cos_h, piece.start.y + t * sin_h}
                         : segmentAt(piece, t).position;
-    const int x0 = static_cast<int>(std::floor((m.x - half - g.origin_x) * inv_res));
-    const int x1 = static_cast<int>(std::floor((m.x + half - g.origin_x) * inv_res));
-    const int y0 = static_cast<int>(std::floor((m.y - half - g.origin_y) * inv_res));
-    const int y1 = static_cast<int>(std::floor((m.y + half - g.origin_y) * inv_res));
+    const int x0 = static_cast<int>(std::floor((m.x - lo_x) * inv_res));
+    const int x1 = static_cast<int>(std::floor((m.x - hi_x) * inv_res));
+    const int y0 = static_cast<int>(std::floor((m.y - lo_y) * inv_res));
+    const int y1 = static_cast<int>(std::floor((m.y - hi_y) * inv_res));
     if (x0 == last[0] && x1 == last[1] && y0 == last[2] && y1 == last[3]) continue;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
