@@ -107,6 +107,9 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
       }
     }
   }
+  // The search's distance field is allocated (and first touched) here, with the map, not
+  // inside the first plan.
+  search_.begin(g.width, g.height);
   if (record_.trajectory_decimation < 1) record_.trajectory_decimation = 1;
   // Every strategy begins with a stationary full revolution.
   startScan(false);
