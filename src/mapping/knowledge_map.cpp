@@ -313,6 +313,8 @@ void KnowledgeMap::flushFree() {
   constexpr std::size_t kAhead = 16;
   constexpr std::size_t kSlot = 6;
   const std::size_t n = pending_.size();
+  if (newly_free_out_ != nullptr)
+    for (const Pending& p : pending_) newly_free_out_->push_back(p.i);
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
   const std::size_t size = frontier_pos_.size();
   const CellState* st = states_.data().data();
@@ -433,9 +435,15 @@ std::size_t KnowledgeMap::applyBeam(const BeamTrace& beam) {
 }
 
 BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double angle,
-                                  const ScannerConfig& config) {
+                                  const ScannerConfig& config,
+                                  std::vector<std::uint32_t>* newly_free) {
   BeamResult res;
   res.end = origin;
+  newly_free_out_ = newly_free;
+  struct Reset {
+    std::vector<std::uint32_t>*& out;
+    ~Reset() { out = nullptr; }
+  } reset{newly_free_out_};
   if (config.divergence_rad > 0.0 || config.exit_diameter_m > 0.0) {
     traceDivergentBeam(truth, origin, angle, config, scratch_);
     res.visited = scratch_.free_cells.size() + scratch_.occupied_cells.size();

@@ -71,8 +71,9 @@ class KnowledgeMap {
   /// Traces and applies one beam in a single pass (the fast path; same result as
   /// traceBeam/traceDivergentBeam followed by applyBeam). Known cells are trusted instead of
   /// the truth, so 'truth' must be the map every earlier beam saw.
-  BeamResult scanBeam(const TruthMap& truth, Vec2 origin, double angle,
-                      const ScannerConfig& config);
+  /// If 'newly_free' is given, the cells the beam made free are appended to it.
+  BeamResult scanBeam(const TruthMap& truth, Vec2 origin, double angle, const ScannerConfig& config,
+                      std::vector<std::uint32_t>* newly_free = nullptr);
   /// Marks one unknown cell free; returns true if it changed (a known cell never changes).
   bool markFree(std::size_t index);
   /// Marks one unknown cell occupied; returns true if it changed.
@@ -236,6 +237,8 @@ class KnowledgeMap {
   void countKnownInBlock(int x, int y);
   bool recomputeNoObstacleNear(std::size_t index) const;
   std::vector<Span> disc_;
+  // Where flushFree() lists the cells it makes free (scanBeam's 'newly_free'), if anywhere.
+  std::vector<std::uint32_t>* newly_free_out_ = nullptr;
   // Centre of the last stamped obstacle disc (x < 0: none yet).
   Cell last_stamp_{-1, -1};
   int radius2_cells_ = 0;

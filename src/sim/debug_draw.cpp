@@ -69,8 +69,8 @@ void drawSimulation(const Simulation& sim, const DrawLayers& layers, DebugDraw& 
   if (auto goal = sim.goal()) draw.circle(g.cellCenter(*goal), 0.08, {30, 90, 230, 255}, true);
   if (layers.trail && trail.size() > 1) draw.polyline(trail, {220, 30, 30, 255}, 2.0f);
   const Pose2 p = sim.pose();
-  if (layers.beam && !sim.lastBeam().free_cells.empty()) {
-    draw.polyline({{p.x, p.y}, sim.lastBeam().end}, {255, 160, 0, 255}, 1.5f);
+  if (auto end = sim.lastBeamEnd(); layers.beam && end) {
+    draw.polyline({{p.x, p.y}, *end}, {255, 160, 0, 255}, 1.5f);
   }
   if (layers.robot) {
     const double r = sim.config().robot.radius_m;

@@ -377,14 +377,20 @@ bool Simulation::step() {
   const auto wall0 = Clock::now();
 
   // 1. Scan: one beam, then the map, frontiers and C-space.
-  beam_.clear();
-  if (scanner_.fire(beam_index_, world_->truth, pose_, beam_)) {
+  // Traced and applied in one pass (KnowledgeMap::scanBeam: the same cells as the scanner's
+  // trace followed by applyBeam), which lists the cells it made free.
+  newly_free_.clear();
+  beam_fired_ = false;
+  if (scanner_.fires(beam_index_)) {
     ++metrics_.beams;
-    for (const std::uint32_t i : beam_.free_cells) {
-      if (knowledge_.state(i) == CellState::Unknown && world_->component[i] == start_component_)
-        ++known_free_in_component_;
-    }
-    if (knowledge_.applyBeam(beam_) > 0) last_progress_s_ = time_s_;
+    const BeamResult r = knowledge_.scanBeam(world_->truth, {pose_.x, pose_.y},
+                                             pose_.theta + scanner_.beamAngle(beam_index_),
+                                             config_.scanner, &newly_free_);
+    for (const std::uint32_t i : newly_free_)
+      if (world_->component[i] == start_component_) ++known_free_in_component_;
+    if (r.changed > 0) last_progress_s_ = time_s_;
+    beam_fired_ = r.visited > 0;
+    beam_end_ = r.end;
   }
   ++beam_index_;
   if (scan_beams_left_ > 0 && --scan_beams_left_ == 0) {
@@ -394,7 +400,7 @@ bool Simulation::step() {
   }
 
 #ifdef EXSIM_VALIDATE
-  for (const std::uint32_t i : beam_.free_cells) {
+  for (const std::uint32_t i : newly_free_) {
     if (world_->truth[i] != CellState::Free)
       throw std::logic_error("validation: a known-free cell is occupied in the truth");
   }

@@ -69,8 +69,10 @@ class Simulation {
   std::optional<Cell> goalFrontier() const {
     return has_goal_ ? std::optional<Cell>(goal_frontier_) : std::nullopt;
   }
-  /// The beam fired this tick.
-  const BeamTrace& lastBeam() const { return beam_; }
+  /// Where the beam fired this tick ended (its hit, or its range), if one was fired.
+  std::optional<Vec2> lastBeamEnd() const {
+    return beam_fired_ ? std::optional<Vec2>(beam_end_) : std::nullopt;
+  }
   /// True while a stationary full scan is under way.
   bool scanning() const { return scan_beams_left_ > 0; }
   const Strategy& strategy() const { return *strategy_; }
@@ -119,7 +121,10 @@ class Simulation {
   double dt_ = 0.0;
   std::int64_t beam_index_ = 0;
   std::int64_t tick_ = 0;
-  BeamTrace beam_;
+  // This tick's beam: the cells it made free, whether it was fired, where it ended.
+  std::vector<std::uint32_t> newly_free_;
+  bool beam_fired_ = false;
+  Vec2 beam_end_{};
   RobotMode mode_ = RobotMode::Stopped;
   WheelSpeeds wheels_{};
 
