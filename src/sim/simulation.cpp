@@ -326,17 +326,6 @@ const DiscCells& Simulation::bodyNext(const Pose2& next) {
   return body_next_;
 }
 
-bool Simulation::truthClearOf(const Pose2& next) const {
-  const GridGeometry& g = world_->truth.geometry();
-  const Cell c = g.toCell(next.x, next.y);
-  if (!g.contains(c)) return false;
-  // A point of the cell is within res / sqrt 2 of its centre, and an occupied cell's square
-  // within res / sqrt 2 of that cell's centre: clearance - sqrt 2 res >= radius means no
-  // occupied square comes nearer than the radius (a contact needs strictly nearer).
-  const double clearance = world_->clearance.at(c);
-  return clearance - 1.4142135623730951 * g.resolution - 1e-6 >= config_.robot.radius_m;
-}
-
 GuardVerdict Simulation::guardHolds(const Pose2& next) {
   const bool translates = next.x != pose_.x || next.y != pose_.y;
   GuardVerdict verdict = GuardVerdict::Clear;
@@ -507,7 +496,9 @@ bool Simulation::step() {
   }
   // The body at 'pose_' touches nothing (the start is checked, and the robot only moves to
   // poses that pass), so only the cells the motion newly covers can make a contact.
-  if (!truthClearOf(next) && discNewlyOverlapsOccupied(world_->truth, bodyNow(), bodyNext(next))) {
+  // Far from every obstacle (most ticks), the truth's clearance rules a contact out at once.
+  if (!world_->discSurelyClear({next.x, next.y}, config_.robot.radius_m) &&
+      discNewlyOverlapsOccupied(world_->truth, bodyNow(), bodyNext(next))) {
     // The body would touch the truth: the robot stays where it is. One contact is counted
     // (and one replan forced) per episode; the episode ends once the robot moves freely.
     if (!in_contact_) {

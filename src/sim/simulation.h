@@ -166,9 +166,6 @@ class Simulation {
   DiscCells body_now_, body_next_;
   const DiscCells& bodyNow();
   const DiscCells& bodyNext(const Pose2& next);
-  // The truth's clearance at the body's centre rules a contact out (exact): most ticks need
-  // no per-cell test.
-  bool truthClearOf(const Pose2& next) const;
   // After a released hold the body may go this much further into unseen space.
   double released_left_m_ = 0.0;
 

@@ -124,6 +124,17 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   return world;
 }
 
+bool World::discSurelyClear(Vec2 center, double radius_m) const {
+  const GridGeometry& g = truth.geometry();
+  const Cell c = g.toCell(center.x, center.y);
+  if (!g.contains(c)) return false;
+  // A point of the cell is within res / sqrt 2 of its centre, and an occupied cell's square
+  // (or one beyond the border) within res / sqrt 2 of that cell's centre: with clearance -
+  // sqrt 2 res >= radius, no such square comes nearer than the radius, and an overlap needs
+  // strictly nearer. The float clearance is trusted to 1 um.
+  return clearance.at(c) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
+}
+
 const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   auto it = candidates_.find(radius_m);

@@ -31,6 +31,11 @@ struct World {
   mutable std::map<double, std::vector<std::uint32_t>> candidates_;
 
  public:
+  /// True only if a disc of 'radius_m' around 'center' overlaps no occupied cell and no cell
+  /// outside the grid (the contact test's rule), judged from the clearance of the centre's
+  /// cell alone; false says nothing. [Units: m]
+  bool discSurelyClear(Vec2 center, double radius_m) const;
+
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
   const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "grid/error.h"
+#include "robot/contact.h"
 
 namespace exsim {
 namespace {
@@ -65,6 +66,26 @@ TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
   EXPECT_NEAR(w->clearance.at({10, 5}), 5 * 0.05, 1e-6);
   EXPECT_NEAR(w->clearance.at({1, 1}), 0.05, 1e-6);
   EXPECT_EQ(w->clearance.at({0, 0}), 0.0f);
+}
+
+TEST(World, DiscSurelyClearOnlyWhenTheDiscTouchesNothing) {
+  std::mt19937_64 rng(3);
+  for (const double res : {0.01, 0.05}) {
+    TruthMap t = room(90, 70, res);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (rng() % 150 == 0) t[i] = CellState::Occupied;
+    auto w = World::prepare("t", "test", t);
+    std::uniform_real_distribution<double> ux(-0.2 * res, 90.2 * res), uy(-0.2 * res, 70.2 * res);
+    int clear = 0;
+    for (int k = 0; k < 20000; ++k) {
+      const Vec2 c{ux(rng), uy(rng)};
+      const double r = std::uniform_real_distribution<double>(0.2, 6.0)(rng) * res;
+      if (!w->discSurelyClear(c, r)) continue;
+      ++clear;
+      ASSERT_FALSE(discOverlapsOccupied(w->truth, c, r)) << c.x << "," << c.y << " r " << r;
+    }
+    EXPECT_GT(clear, 1000);  // not vacuous
+  }
 }
 
 TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
