@@ -260,34 +260,49 @@ bool Simulation::goalFrontierExplored() {
   const GridGeometry& g = knowledge_.geometry();
   if (knowledge_.isValidFrontier(g.index(goal_frontier_))) return false;
   // The cell is explored; the frontier region it belonged to may not be: aim at the valid
-  // frontier cell nearest to it within the region radius (ties: scan order), if any.
+  // frontier cell nearest to it within the region radius (ties: the smaller dy, then dx), if
+  // any. Rows by distance from the cell's, each only as wide as can still beat the best, so
+  // the common case (a valid cell a few cells away) reads a few short rows.
   const int r = static_cast<int>(std::floor(config_.search.goal_region_m / g.resolution + 1e-9));
   const long long r2 = static_cast<long long>(r) * r;
-  long long best = r2 + 1;
+  long long best = r2;  // the largest squared distance still acceptable
+  int best_dy = 0, best_dx = 0;
   Cell found{-1, -1};
   const int shift = KnowledgeMap::kCandidateBlockShift;
-  for (int dy = -r; dy <= r; ++dy) {
-    const int y = goal_frontier_.y + dy;
-    if (y < 0 || y >= g.height) continue;
-    for (int dx = -r; dx <= r; ++dx) {
-      const int x = goal_frontier_.x + dx;
-      if (x < 0 || x >= g.width) continue;
-      // Valid cells are candidates: skip the rest of a candidate block that holds none.
-      if (knowledge_.candidatesInBlock(x >> shift, y >> shift) == 0) {
-        dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
-        continue;
-      }
-      const long long d2 = static_cast<long long>(dx) * dx + static_cast<long long>(dy) * dy;
-      if (d2 >= best) continue;
-      const Cell c{x, y};
-      const std::size_t i = g.index(c);
-      const std::uint8_t p = knowledge_.passage(i);
-      if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
-          KnowledgeMap::kPassFrontier)
-        continue;
-      if (knowledge_.isValidFrontier(i)) {
-        best = d2;
-        found = c;
+  for (int a = 0; a <= r && static_cast<long long>(a) * a <= best; ++a) {
+    for (const int dy : {-a, a}) {
+      if (a == 0 && dy > 0) break;
+      const int y = goal_frontier_.y + dy;
+      if (y < 0 || y >= g.height) continue;
+      const long long dy2 = static_cast<long long>(dy) * dy;
+      if (dy2 > best) continue;
+      int xr = static_cast<int>(std::sqrt(static_cast<double>(best - dy2)));
+      while (static_cast<long long>(xr + 1) * (xr + 1) <= best - dy2) ++xr;
+      while (static_cast<long long>(xr) * xr > best - dy2) --xr;
+      xr = std::min(xr, r);
+      for (int dx = -xr; dx <= xr; ++dx) {
+        const int x = goal_frontier_.x + dx;
+        if (x < 0 || x >= g.width) continue;
+        // Valid cells are candidates: skip the rest of a candidate block that holds none.
+        if (knowledge_.candidatesInBlock(x >> shift, y >> shift) == 0) {
+          dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
+          continue;
+        }
+        const long long d2 = static_cast<long long>(dx) * dx + dy2;
+        if (d2 > best) continue;
+        if (found.x >= 0 && d2 == best && (dy > best_dy || (dy == best_dy && dx > best_dx)))
+          continue;
+        const Cell c{x, y};
+        const std::size_t i = g.index(c);
+        const std::uint8_t p = knowledge_.passage(i);
+        if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
+            KnowledgeMap::kPassFrontier)
+          continue;
+        if (knowledge_.isValidFrontier(i)) {
+          best = d2;
+          best_dy = dy, best_dx = dx;
+          found = c;
+        }
       }
     }
   }
