@@ -87,7 +87,9 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
     const int y1 = static_cast<int>(std::floor((m.y - hi_y) * inv_res));
     if (x0 == last[0] && x1 == last[1] && y0 == last[2] && y1 == last[3]) continue;
     for (int y = y0; y <= y1; ++y) {
+      const bool row_checked = y >= last[2] && y <= last[3];
       for (int x = x0; x <= x1; ++x) {
+        if (row_checked && x >= last[0] && x <= last[1]) continue;  // in the last box
         const Cell c{x, y};
         if (!g.contains(c) || !traversable(c)) return false;
       }
