@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/frontier_search.h"
+
 namespace exsim {
 namespace {
 
@@ -58,8 +60,11 @@ void describeParameters(SmoothingConfig& config, ParameterList& out) {
       {"smoothing.shorten", &config.shorten, "Shorten the grid path by line of sight first"});
 }
 
-bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
-                   const CellPredicate& traversable) {
+namespace {
+
+template <class Traversable>
+bool pieceInCSpaceImpl(const PathSegment& piece, const GridGeometry& g,
+                       const Traversable& traversable) {
   // Pieces of arc length <= res/4: every point of one lies within half its length of its
   // midpoint, so the cells meeting that square are all the cells the piece can touch.
   const double res = g.resolution;
@@ -99,14 +104,16 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
   return true;
 }
 
-bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
-                     const CellPredicate& traversable) {
+template <class Traversable>
+bool segmentInCSpaceImpl(Vec2 a, Vec2 b, const GridGeometry& geometry,
+                         const Traversable& traversable) {
   const Vec2 d = sub(b, a);
-  return pieceInCSpace({a, std::atan2(d.y, d.x), 0.0, norm(d)}, geometry, traversable);
+  return pieceInCSpaceImpl({a, std::atan2(d.y, d.x), 0.0, norm(d)}, geometry, traversable);
 }
 
-std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
-                              const CellPredicate& traversable) {
+template <class Traversable>
+std::vector<Vec2> shortenPathImpl(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                                  const Traversable& traversable) {
   std::vector<Vec2> pts;
   pts.reserve(grid_path.size());
   for (const Cell& c : grid_path) pts.push_back(g.cellCenter(c));
@@ -114,7 +121,7 @@ std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeom
   std::vector<Vec2> out{pts.front()};
   const std::size_t last = pts.size() - 1;
   auto visible = [&](std::size_t a, std::size_t b) {
-    return segmentInCSpace(pts[a], pts[b], g, traversable);
+    return segmentInCSpaceImpl(pts[a], pts[b], g, traversable);
   };
   std::size_t a = 0;
   while (a < last) {
@@ -149,7 +156,7 @@ std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeom
   for (bool changed = true; changed && out.size() > 2;) {
     changed = false;
     for (std::size_t i = 1; i + 1 < out.size(); ++i) {
-      if (segmentInCSpace(out[i - 1], out[i + 1], g, traversable)) {
+      if (segmentInCSpaceImpl(out[i - 1], out[i + 1], g, traversable)) {
         out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
         changed = true;
       }
@@ -158,8 +165,9 @@ std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeom
   return out;
 }
 
-SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry& g,
-                          const CellPredicate& traversable, const SmoothingConfig& config) {
+template <class Traversable>
+SmoothedPath roundCornersImpl(const std::vector<Vec2>& polyline, const GridGeometry& g,
+                              const Traversable& traversable, const SmoothingConfig& config) {
   SmoothedPath out;
   const std::vector<Vec2> p = simplify(polyline);
   out.polyline = p;
@@ -188,7 +196,7 @@ SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry&
              std::atan2(d1.y, d1.x),
              (turn > 0 ? 1.0 : -1.0) / r,
              r * std::abs(turn)};
-      if (pieceInCSpace(arc, g, traversable)) {
+      if (pieceInCSpaceImpl(arc, g, traversable)) {
         chosen = r;
         break;
       }
@@ -211,15 +219,53 @@ SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry&
   return out;
 }
 
-SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
-                        const CellPredicate& traversable, const SmoothingConfig& config) {
+template <class Traversable>
+SmoothedPath smoothPathImpl(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                            const Traversable& traversable, const SmoothingConfig& config) {
   std::vector<Vec2> pts;
   if (config.shorten) {
-    pts = shortenPath(grid_path, g, traversable);
+    pts = shortenPathImpl(grid_path, g, traversable);
   } else {
     for (const Cell& c : grid_path) pts.push_back(g.cellCenter(c));
   }
-  return roundCorners(pts, g, traversable, config);
+  return roundCornersImpl(pts, g, traversable, config);
+}
+
+}  // namespace
+
+bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
+                   const CellPredicate& traversable) {
+  return pieceInCSpaceImpl(piece, g, traversable);
+}
+
+bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
+                     const CellPredicate& traversable) {
+  return segmentInCSpaceImpl(a, b, geometry, traversable);
+}
+
+std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                              const CellPredicate& traversable) {
+  return shortenPathImpl(grid_path, g, traversable);
+}
+
+SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry& g,
+                          const CellPredicate& traversable, const SmoothingConfig& config) {
+  return roundCornersImpl(polyline, g, traversable, config);
+}
+
+SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const GridGeometry& g,
+                        const CellPredicate& traversable, const SmoothingConfig& config) {
+  return smoothPathImpl(grid_path, g, traversable, config);
+}
+
+SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const KnowledgeMap& map,
+                        bool cross_thin_unknown, const SmoothingConfig& config) {
+  const GridGeometry& g = map.geometry();
+  // The planner's C-space test called directly (inlined), not through a std::function.
+  const auto traversable = [&map, &g, cross_thin_unknown](Cell c) {
+    return plannerTraversable(map, g.index(c), cross_thin_unknown);
+  };
+  return smoothPathImpl(grid_path, g, traversable, config);
 }
 
 }  // namespace exsim

@@ -69,4 +69,10 @@ SmoothedPath roundCorners(const std::vector<Vec2>& polyline, const GridGeometry&
 SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const GridGeometry& geometry,
                         const CellPredicate& traversable, const SmoothingConfig& config = {});
 
+class KnowledgeMap;
+/// smoothPath in the planner's C-space of 'map' (plannerTraversable), the same path as with
+/// that test as the predicate, with the test inlined.
+SmoothedPath smoothPath(const std::vector<Cell>& grid_path, const KnowledgeMap& map,
+                        bool cross_thin_unknown, const SmoothingConfig& config = {});
+
 }  // namespace exsim

@@ -208,13 +208,7 @@ void Simulation::plan(ReplanReason reason) {
     goal_frontier_ = r.frontier;
     grid_path_ = r.path;
     path_ =
-        smoothPath(
-            r.path, g,
-            [this, &g](Cell c) {
-              return plannerTraversable(knowledge_, g.index(c), config_.search.cross_thin_unknown);
-            },
-            config_.smoothing)
-            .path;
+        smoothPath(r.path, knowledge_, config_.search.cross_thin_unknown, config_.smoothing).path;
     if (path_.empty()) {
       // A one-cell path: the robot is at its goal already; aim at the goal cell's centre.
       const Vec2 c = g.cellCenter(r.goal);

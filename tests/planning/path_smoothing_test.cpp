@@ -6,8 +6,10 @@
 #include <random>
 #include <vector>
 
+#include "mapping/knowledge_map.h"
 #include "planning/frontier_search.h"
 #include "planning/grid_mask.h"
+#include "sensor/scanner.h"
 
 namespace exsim {
 namespace {
@@ -261,6 +263,66 @@ TEST(SmoothPathProperty, DensifiedPathStaysInCSpace) {
     }
   }
   EXPECT_GT(arcs, 0);  // the property was exercised on rounded corners, not only polylines
+}
+
+// The KnowledgeMap overload is the predicate version with plannerTraversable inlined: the
+// same polyline and the same pieces, bit for bit, on scanned maps with thin unknown.
+TEST(SmoothPath, KnowledgeMapOverloadEqualsThePredicateVersion) {
+  std::mt19937_64 rng(41);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  };
+  const RotatingScanner scanner(scannerPreset("vz400"));
+  int compared = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const GridGeometry g = geom(200, 200, 0.02);
+    TruthMap truth(g, CellState::Free);
+    for (int x = 0; x < g.width; ++x)
+      truth.at({x, 0}) = truth.at({x, g.height - 1}) = CellState::Occupied;
+    for (int y = 0; y < g.height; ++y)
+      truth.at({0, y}) = truth.at({g.width - 1, y}) = CellState::Occupied;
+    for (int k = 0; k < 10; ++k) {
+      const int x0 = static_cast<int>(uniform(10, 180)), y0 = static_cast<int>(uniform(10, 180));
+      const int sx = static_cast<int>(uniform(3, 30)), sy = static_cast<int>(uniform(3, 30));
+      for (int y = y0; y < std::min(g.height - 1, y0 + sy); ++y)
+        for (int x = x0; x < std::min(g.width - 1, x0 + sx); ++x)
+          truth.at({x, y}) = CellState::Occupied;
+    }
+    MappingConfig mc;
+    mc.robot_radius_m = 0.1;
+    mc.frontier.min_unknown_block_m = 0.2;
+    KnowledgeMap map(g, mc);
+    BeamTrace trace;
+    for (int pose = 0; pose < 3; ++pose) {
+      const Pose2 p{uniform(0.5, 3.5), uniform(0.5, 3.5), uniform(0.0, 6.28)};
+      if (truth.at(g.toCell(p.x, p.y)) != CellState::Free) continue;
+      for (int k = 0; k < scanner.beamsPerRevolution(); ++k)
+        if (scanner.fire(k, truth, p, trace)) map.applyBeam(trace);
+      DijkstraWorkspace ws;
+      const FrontierSearchResult r = closestFrontier(map, g.toCell(p.x, p.y), ws);
+      if (!r.found || r.path.size() < 3) continue;
+      for (const bool cross : {true, false}) {
+        const CellPredicate pred = [&map, &g, cross](Cell c) {
+          return plannerTraversable(map, g.index(c), cross);
+        };
+        const SmoothedPath a = smoothPath(r.path, g, pred);
+        const SmoothedPath b = smoothPath(r.path, map, cross);
+        ASSERT_EQ(a.polyline.size(), b.polyline.size());
+        for (std::size_t i = 0; i < a.polyline.size(); ++i) {
+          EXPECT_EQ(a.polyline[i].x, b.polyline[i].x);
+          EXPECT_EQ(a.polyline[i].y, b.polyline[i].y);
+        }
+        ASSERT_EQ(a.path.segments().size(), b.path.segments().size());
+        for (std::size_t i = 0; i < a.path.segments().size(); ++i) {
+          EXPECT_EQ(a.path.segments()[i].length, b.path.segments()[i].length);
+          EXPECT_EQ(a.path.segments()[i].curvature, b.path.segments()[i].curvature);
+        }
+        EXPECT_EQ(a.arcs, b.arcs);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 4);
 }
 
 }  // namespace
