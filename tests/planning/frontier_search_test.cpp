@@ -11,6 +11,7 @@
 #include "planning/frontier_planner.h"
 #include "planning/grid_dijkstra.h"
 #include "sensor/scanner.h"
+#include "support/walled_rectangles.h"
 
 namespace exsim {
 namespace {
@@ -226,25 +227,12 @@ namespace {
 // legal path of that length, whatever the hint (none, too small, right, far too large).
 TEST(BoundedSearch, SameGoalDistanceAsThePlainSearch) {
   std::mt19937_64 rng(777);
-  auto uniform = [&rng](double lo, double hi) {
-    return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-  };
+  auto uniform = [&rng](double lo, double hi) { return exsim_test::uniformIn(rng, lo, hi); };
   const RotatingScanner scanner(scannerPreset("vz400"));
   int compared = 0, found = 0, relocated = 0;
   for (int trial = 0; trial < 4; ++trial) {
     const GridGeometry g = geom(260, 260, 0.02);
-    TruthMap truth(g, CellState::Free);
-    for (int x = 0; x < g.width; ++x)
-      truth.at({x, 0}) = truth.at({x, g.height - 1}) = CellState::Occupied;
-    for (int y = 0; y < g.height; ++y)
-      truth.at({0, y}) = truth.at({g.width - 1, y}) = CellState::Occupied;
-    for (int k = 0; k < 14; ++k) {
-      const int x0 = static_cast<int>(uniform(10, 240)), y0 = static_cast<int>(uniform(10, 240));
-      const int sx = static_cast<int>(uniform(3, 40)), sy = static_cast<int>(uniform(3, 40));
-      for (int y = y0; y < std::min(g.height - 1, y0 + sy); ++y)
-        for (int x = x0; x < std::min(g.width - 1, x0 + sx); ++x)
-          truth.at({x, y}) = CellState::Occupied;
-    }
+    const TruthMap truth = exsim_test::walledRandomRectangles(rng, g, 14, 10, 240, 3, 40);
     MappingConfig mc;
     mc.robot_radius_m = 0.1 + 0.15 * trial;  // up to 0.55 m: relocations beyond two blocks
     mc.frontier.min_unknown_block_m = 0.2 + 0.05 * trial;

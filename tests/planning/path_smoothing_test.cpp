@@ -10,6 +10,7 @@
 #include "planning/frontier_search.h"
 #include "planning/grid_mask.h"
 #include "sensor/scanner.h"
+#include "support/walled_rectangles.h"
 
 namespace exsim {
 namespace {
@@ -269,25 +270,12 @@ TEST(SmoothPathProperty, DensifiedPathStaysInCSpace) {
 // same polyline and the same pieces, bit for bit, on scanned maps with thin unknown.
 TEST(SmoothPath, KnowledgeMapOverloadEqualsThePredicateVersion) {
   std::mt19937_64 rng(41);
-  auto uniform = [&rng](double lo, double hi) {
-    return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-  };
+  auto uniform = [&rng](double lo, double hi) { return exsim_test::uniformIn(rng, lo, hi); };
   const RotatingScanner scanner(scannerPreset("vz400"));
   int compared = 0;
   for (int trial = 0; trial < 3; ++trial) {
     const GridGeometry g = geom(200, 200, 0.02);
-    TruthMap truth(g, CellState::Free);
-    for (int x = 0; x < g.width; ++x)
-      truth.at({x, 0}) = truth.at({x, g.height - 1}) = CellState::Occupied;
-    for (int y = 0; y < g.height; ++y)
-      truth.at({0, y}) = truth.at({g.width - 1, y}) = CellState::Occupied;
-    for (int k = 0; k < 10; ++k) {
-      const int x0 = static_cast<int>(uniform(10, 180)), y0 = static_cast<int>(uniform(10, 180));
-      const int sx = static_cast<int>(uniform(3, 30)), sy = static_cast<int>(uniform(3, 30));
-      for (int y = y0; y < std::min(g.height - 1, y0 + sy); ++y)
-        for (int x = x0; x < std::min(g.width - 1, x0 + sx); ++x)
-          truth.at({x, y}) = CellState::Occupied;
-    }
+    const TruthMap truth = exsim_test::walledRandomRectangles(rng, g, 10, 10, 180, 3, 30);
     MappingConfig mc;
     mc.robot_radius_m = 0.1;
     mc.frontier.min_unknown_block_m = 0.2;

@@ -1,0 +1,39 @@
+#pragma once
+
+// A random test world: a walled grid with random occupied rectangles.
+#include <algorithm>
+#include <random>
+
+#include "grid/grid.h"
+
+namespace exsim_test {
+
+/// lo + (hi - lo) u for u uniform in [0, 1) from 'rng'.
+inline double uniformIn(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+}
+
+/// A free grid of 'geometry' with its border cells occupied and 'rects' occupied rectangles:
+/// corners uniform in [corner_lo, corner_hi) cells, sides in [side_lo, side_hi) cells (clipped
+/// to the grid's inside).
+inline exsim::TruthMap walledRandomRectangles(std::mt19937_64& rng,
+                                              const exsim::GridGeometry& geometry, int rects,
+                                              double corner_lo, double corner_hi, double side_lo,
+                                              double side_hi) {
+  using exsim::CellState;
+  exsim::TruthMap truth(geometry, CellState::Free);
+  const int w = geometry.width, h = geometry.height;
+  for (int x = 0; x < w; ++x) truth.at({x, 0}) = truth.at({x, h - 1}) = CellState::Occupied;
+  for (int y = 0; y < h; ++y) truth.at({0, y}) = truth.at({w - 1, y}) = CellState::Occupied;
+  for (int k = 0; k < rects; ++k) {
+    const int x0 = static_cast<int>(uniformIn(rng, corner_lo, corner_hi));
+    const int y0 = static_cast<int>(uniformIn(rng, corner_lo, corner_hi));
+    const int sx = static_cast<int>(uniformIn(rng, side_lo, side_hi));
+    const int sy = static_cast<int>(uniformIn(rng, side_lo, side_hi));
+    for (int y = y0; y < std::min(h - 1, y0 + sy); ++y)
+      for (int x = x0; x < std::min(w - 1, x0 + sx); ++x) truth.at({x, y}) = CellState::Occupied;
+  }
+  return truth;
+}
+
+}  // namespace exsim_test
