@@ -23,7 +23,9 @@ struct GridGeometry {
   int height = 0;
 
   /// Number of cells.
-  std::size_t size() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  std::size_t size() const {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  }
   /// Width of the grid. [Units: m]
   double widthM() const { return width * resolution; }
   /// Height of the grid. [Units: m]
@@ -44,13 +46,24 @@ struct GridGeometry {
   bool containsPoint(double x, double y) const { return contains(toCell(x, y)); }
   /// Flat index of 'c': y * width + x. 'c' must be inside.
   std::size_t index(Cell c) const {
-    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x);
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(c.x);
   }
   /// The cell at flat index 'i'.
   Cell cellAt(std::size_t i) const {
-    return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
+    return {static_cast<int>(i % static_cast<std::size_t>(width)),
+            static_cast<int>(i / static_cast<std::size_t>(width))};
   }
   friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
 };
+
+/// Largest h >= 0 with h * h <= v (v >= 0), exact for integers (a circle's half-width in
+/// cells at a row, say).
+inline int isqrtFloor(long long v) {
+  long long h = static_cast<long long>(std::sqrt(static_cast<double>(v)));
+  while (h * h > v) --h;
+  while ((h + 1) * (h + 1) <= v) ++h;
+  return static_cast<int>(h);
+}
 
 }  // namespace exsim

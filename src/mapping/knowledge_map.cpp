@@ -11,18 +11,6 @@
 
 namespace exsim {
 
-namespace {
-
-// Largest h >= 0 with h*h <= v (v >= 0), exact for ints.
-int isqrtFloor(long long v) {
-  long long h = static_cast<long long>(std::sqrt(static_cast<double>(v)));
-  while (h * h > v) --h;
-  while ((h + 1) * (h + 1) <= v) ++h;
-  return static_cast<int>(h);
-}
-
-}  // namespace
-
 void describeParameters(FrontierConfig& c, ParameterList& out) {
   out.push_back({"frontier.require_passable", &c.require_passable,
                  "a valid frontier cell has no known obstacle within the robot radius"});
@@ -104,10 +92,11 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     auto spans = [this](int size, std::vector<BlockSpan>& out) {
       out.resize(static_cast<std::size_t>(std::max(0, size - square_ + 1)));
       for (std::size_t s = 0; s < out.size(); ++s) {
-        const auto lo = static_cast<std::uint32_t>((static_cast<int>(s) + block_ - 1) / block_);
-        const int end = (static_cast<int>(s) + square_) / block_;  // exclusive
-        out[s] = {lo, end > 0 ? static_cast<std::uint32_t>(end - 1) : 0u};
-        if (end <= static_cast<int>(lo)) out[s] = {1u, 0u};
+        const int lo = (static_cast<int>(s) + block_ - 1) / block_;
+        const int hi = (static_cast<int>(s) + square_) / block_ - 1;
+        out[s] = hi >= lo
+                     ? BlockSpan{static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi)}
+                     : BlockSpan{1u, 0u};
       }
     };
     spans(geometry.width, square_blocks_x_);

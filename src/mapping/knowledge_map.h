@@ -263,7 +263,8 @@ class KnowledgeMap {
   std::vector<BlockSpan> square_blocks_x_, square_blocks_y_;
   // Every span above holds exactly one block (an odd square side B, blocks of (B + 1) / 2).
   bool single_block_spans_ = false;
-  // anyFullBlock for the square of side square_ with corner (x_lo, y_lo), inside the grid.
+  // A full block lies wholly in the square of side square_ with corner (x_lo, y_lo), which
+  // lies inside the grid.
   bool anyFullBlockInSquare(int x_lo, int y_lo) const;
   std::size_t free_count_ = 0;
   std::size_t occupied_count_ = 0;

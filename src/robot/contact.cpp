@@ -14,6 +14,13 @@ double gap(double p, double a, double len) {
   return d * d;
 }
 
+// The rows a disc may overlap, widened by one so rounding cannot drop one (discRowOverlap
+// decides each).
+void discRowRange(const GridGeometry& g, Vec2 center, double radius_m, int& lo, int& hi) {
+  lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / g.resolution)) - 1;
+  hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / g.resolution)) + 1;
+}
+
 }  // namespace
 
 CellRun discRowOverlap(const GridGeometry& g, Vec2 center, double radius_m, int y) {
@@ -39,9 +46,8 @@ void discCells(const GridGeometry& g, Vec2 center, double radius_m, DiscCells& o
   out.radius_m = radius_m;
   out.rows.clear();
   if (!(radius_m > 0.0)) return;
-  const double res = g.resolution;
-  out.row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
-  const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
+  int row_hi = 0;
+  discRowRange(g, center, radius_m, out.row_lo, row_hi);
   for (int y = out.row_lo; y <= row_hi; ++y)
     out.rows.push_back(discRowOverlap(g, center, radius_m, y));
 }
@@ -58,8 +64,8 @@ void discCellsNear(const GridGeometry& g, Vec2 center, double radius_m, const Di
   if (!(radius_m > 0.0)) return;
   const double res = g.resolution;
   const double r2 = radius_m * radius_m;
-  out.row_lo = static_cast<int>(std::floor((center.y - radius_m - g.origin_y) / res)) - 1;
-  const int row_hi = static_cast<int>(std::floor((center.y + radius_m - g.origin_y) / res)) + 1;
+  int row_hi = 0;
+  discRowRange(g, center, radius_m, out.row_lo, row_hi);
   for (int y = out.row_lo; y <= row_hi; ++y) {
     const CellRun was = near.row(y);
     const double dy2 = gap(center.y, g.origin_y + y * res, res);

@@ -270,10 +270,7 @@ bool Simulation::goalFrontierExplored() {
       if (y < 0 || y >= g.height) continue;
       const long long dy2 = static_cast<long long>(dy) * dy;
       if (dy2 > best) continue;
-      int xr = static_cast<int>(std::sqrt(static_cast<double>(best - dy2)));
-      while (static_cast<long long>(xr + 1) * (xr + 1) <= best - dy2) ++xr;
-      while (static_cast<long long>(xr) * xr > best - dy2) --xr;
-      xr = std::min(xr, r);
+      const int xr = std::min(isqrtFloor(best - dy2), r);
       for (int dx = -xr; dx <= xr; ++dx) {
         const int x = goal_frontier_.x + dx;
         if (x < 0 || x >= g.width) continue;

@@ -19,6 +19,14 @@ TruthMap oneObstacle() {
   return t;
 }
 
+// A free grid with each cell occupied with chance 1 / one_in (drawn in index order).
+TruthMap scatteredObstacles(std::mt19937_64& rng, const GridGeometry& g, unsigned one_in) {
+  TruthMap t(g, CellState::Free);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (rng() % one_in == 0) t[i] = CellState::Occupied;
+  return t;
+}
+
 TEST(Contact, SideOfACell) {
   const TruthMap t = oneObstacle();
   // Centre 0.25 m left of the cell's left side: touching at r = 0.25 is no overlap.
@@ -87,16 +95,7 @@ double uniformIn(std::mt19937_64& rng, double a, double b) {
 TEST(Contact, MatchesBruteForceOnRandomDiscs) {
   std::mt19937_64 rng(7);
   auto uniform = [&](double a, double b) { return uniformIn(rng, a, b); };
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.origin_x = -1.0;
-  g.origin_y = -0.5;
-  g.width = 30;
-  g.height = 25;
-  TruthMap t(g, CellState::Free);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (rng() % 40 == 0) t[i] = CellState::Occupied;
-  }
+  const TruthMap t = scatteredObstacles(rng, {0.1, -1.0, -0.5, 30, 25}, 40);
   int hits = 0, misses = 0;
   for (int k = 0; k < 3000; ++k) {
     const Vec2 c{uniform(-1.5, 2.5), uniform(-1.0, 2.5)};
@@ -114,14 +113,8 @@ TEST(Contact, MatchesBruteForceOnRandomDiscs) {
 TEST(Contact, NewlyCoveredCellsDecideForABodyThatTouchesNothing) {
   std::mt19937_64 rng(11);
   auto uniform = [&](double a, double b) { return uniformIn(rng, a, b); };
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.width = 60;
-  g.height = 50;
-  TruthMap t(g, CellState::Free);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (rng() % 60 == 0) t[i] = CellState::Occupied;
-  }
+  const TruthMap t = scatteredObstacles(rng, {0.05, 0.0, 0.0, 60, 50}, 60);
+  const GridGeometry& g = t.geometry();
   int moves = 0, contacts = 0;
   DiscCells from, to;
   for (int k = 0; k < 20000 && moves < 2000; ++k) {
