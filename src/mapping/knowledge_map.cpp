@@ -460,17 +460,9 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
   std::size_t changed = 0;
   constexpr std::size_t kNoHit = ~std::size_t{0};
   std::size_t hit_cell = kNoHit;
-  const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
-    // Known cells were read from this same (static) truth, so they answer without reading it:
-    // the steady state costs one byte load per cell.
-    const CellState k = s[i];
-#ifdef EXSIM_VALIDATE
-    if (k != CellState::Unknown && k != t[i]) {
-      throw std::logic_error(
-          "knowledge map: scanBeam with a truth that disagrees with earlier beams");
-    }
-#endif
-    if (k == CellState::Free) return true;
+  // A cell not known free yet (rare once the scanner has turned here): out of line, so that
+  // the steady-state test below stays inside the walk's loop.
+  auto notFree = [&](std::size_t i, int x, int y, int step, CellState k) __attribute__((noinline)) {
     if (k == CellState::Occupied) return false;
     if (t[i] == CellState::Occupied) {
       if (!(step < near && tooNear(x, y))) hit_cell = i;
@@ -481,6 +473,18 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
       pending_.push_back({static_cast<std::uint32_t>(i), x, y});
     }
     return true;
+  };
+  const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
+    // Known cells were read from this same (static) truth, so they answer without reading it:
+    // the steady state costs one byte load per cell.
+    const CellState k = s[i];
+#ifdef EXSIM_VALIDATE
+    if (k != CellState::Unknown && k != t[i]) {
+      throw std::logic_error(
+          "knowledge map: scanBeam with a truth that disagrees with earlier beams");
+    }
+#endif
+    return k == CellState::Free || notFree(i, x, y, step, k);
   });
   // Same order as applyBeam: free cells (states, then frontier), then the hit.
   changed += pending_.size();
