@@ -96,6 +96,9 @@ class DijkstraWorkspace {
   /// Scratch for the caller's per-block goal-distance bounds (see closestFrontier), kept here
   /// so that repeated searches reuse its memory.
   std::vector<std::uint32_t>& goalBounds() { return goal_bounds_; }
+  /// Scratch for the same bounds over all candidate blocks of the map (kUnreachedDistance
+  /// outside the search's window; the caller restores that after each search).
+  std::vector<std::uint32_t>& mapBlockBounds() { return map_block_bounds_; }
 
   /// Number of circular buckets: one more than the largest step cost, so live entries
   /// (distances in [cur, cur + kDiagonalStepCost]) never share a bucket with another distance.
@@ -113,6 +116,7 @@ class DijkstraWorkspace {
   std::vector<std::uint32_t> unpopped_at_stop_;
   std::vector<Bucket> buckets_ = std::vector<Bucket>(kBucketCount);
   std::vector<std::uint32_t> goal_bounds_;
+  std::vector<std::uint32_t> map_block_bounds_;
 };
 
 }  // namespace exsim

@@ -138,6 +138,31 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
     }
     bound_cells = 1.25 * lower_cells + 32.0;
   }
+  // The window's bounds are copied into an array over the map's blocks, so the search reads
+  // a cell's bound with no window test; the copy is undone on every way out.
+  struct MapBounds {
+    std::vector<std::uint32_t>& all;
+    std::size_t stride;
+    BlockWindow win{};
+    void clear() {
+      for (int by = 0; by < win.height; ++by)
+        std::fill_n(all.begin() + static_cast<std::ptrdiff_t>(
+                                      static_cast<std::size_t>(win.by0 + by) * stride + win.bx0),
+                    win.width, kUnreachedDistance);
+      win = {};
+    }
+    void set(const BlockWindow& w, const std::vector<std::uint32_t>& values) {
+      clear();
+      win = w;
+      for (int by = 0; by < win.height; ++by)
+        std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(by) * win.width, win.width,
+                    all.begin() + static_cast<std::ptrdiff_t>(
+                                      static_cast<std::size_t>(win.by0 + by) * stride + win.bx0));
+    }
+    ~MapBounds() { clear(); }
+  } map_bounds{ws.mapBlockBounds(), static_cast<std::size_t>(map.candidateBlocksX())};
+  const std::size_t n_blocks = map_bounds.stride * static_cast<std::size_t>(map.candidateBlocksY());
+  if (map_bounds.all.size() != n_blocks) map_bounds.all.assign(n_blocks, kUnreachedDistance);
   std::size_t settled = 0;
   for (int attempt = 0; attempt < 8; ++attempt, bound_cells *= 1.5) {
     // A cell on a shortest path to a goal within the bound has a candidate within the bound
@@ -146,9 +171,11 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
     // bound where no shortest path runs, and beyond it every cell is beyond the bound anyway.
     const BlockWindow win = windowAround(static_cast<int>(std::ceil(bound_cells / side)) + 2);
     goalDistanceLowerBounds(map, win, bounds);
-    view.goal_bounds = bounds.data();
-    view.bounds_window = win;
-    view.limit = static_cast<std::uint64_t>(bound_cells * kStepCostPerCell);
+    map_bounds.set(win, bounds);
+    view.goal_bounds = map_bounds.all.data();
+    view.bounds_stride = map_bounds.stride;
+    view.limit = static_cast<std::uint64_t>(
+        std::min(bound_cells * kStepCostPerCell, static_cast<double>(kMaxScaledDistance)));
     FrontierSearchResult r = closestGoal(view, robot_cell, radius_cells, res, ws);
     settled += r.cells_settled;
     // Found, or nothing ruled out (the search was exhaustive), or no start: final.

@@ -188,23 +188,20 @@ struct KnowledgeMapView {
   bool traversable(std::size_t i, int /*x*/, int /*y*/) const {
     return plannerTraversable(*map, i, cross_thin_unknown);
   }
-  /// Optional bound (see FrontierSearchConfig::bounded_search): per candidate block, a lower
-  /// bound of the scaled distance from any of its cells to a goal; cells with distance +
-  /// bound > limit are not expanded.
-  /// Outside 'bounds_window' every cell is beyond the limit.
+  /// Optional bound (see FrontierSearchConfig::bounded_search): per candidate block of the
+  /// whole map (row stride 'bounds_stride'), a lower bound of the scaled distance from any of
+  /// its cells to a goal, kUnreachedDistance where none is known (every cell there is beyond
+  /// the bound); cells with distance + bound > limit are not expanded. limit <=
+  /// kMaxScaledDistance, so that kUnreachedDistance is beyond it at any distance.
   const std::uint32_t* goal_bounds = nullptr;
-  BlockWindow bounds_window{};
+  std::size_t bounds_stride = 0;
   std::uint64_t limit = 0;
   bool beyondBound(int x, int y, std::uint64_t d) const {
     if (goal_bounds == nullptr) return false;
-    const auto bx =
-        static_cast<unsigned>((x >> KnowledgeMap::kCandidateBlockShift) - bounds_window.bx0);
-    const auto by =
-        static_cast<unsigned>((y >> KnowledgeMap::kCandidateBlockShift) - bounds_window.by0);
-    if (bx >= static_cast<unsigned>(bounds_window.width) ||
-        by >= static_cast<unsigned>(bounds_window.height))
-      return true;
-    return d + goal_bounds[by * static_cast<unsigned>(bounds_window.width) + bx] > limit;
+    const std::size_t b =
+        static_cast<std::size_t>(y >> KnowledgeMap::kCandidateBlockShift) * bounds_stride +
+        static_cast<std::size_t>(x >> KnowledgeMap::kCandidateBlockShift);
+    return d + goal_bounds[b] > limit;
   }
   bool goal(std::size_t i) const {
     const std::uint8_t p = map->passage(i);
