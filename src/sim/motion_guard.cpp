@@ -75,11 +75,14 @@ GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double rad
 GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
                          int sliver_cells) {
   const GridGeometry& g = map.geometry();
+  const CellState* states = map.states().data().data();
   GuardVerdict verdict = GuardVerdict::Clear;
   const bool obstacle = anyNewlyCovered(from, to, [&](int y, CellRun run) {
     if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
+    const CellState* row = states + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
     for (int x = run.lo; x <= run.hi; ++x) {
-      const CellState s = map.state(g.index({x, y}));
+      const CellState s = row[x];
+      if (s == CellState::Free) continue;  // the common case
       if (s == CellState::Occupied) return true;
       if (s == CellState::Unknown && verdict == GuardVerdict::Clear &&
           !isSliver(map, x, y, sliver_cells))
