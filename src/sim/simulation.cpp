@@ -93,6 +93,9 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
   start_component_ = world_->component.at(sc);
   start_component_size_ = world_->component_size[static_cast<std::size_t>(start_component_)];
   progress_anchor_ = {start.x, start.y};
+  in_start_component_.resize(world_->component.size());
+  for (std::size_t i = 0; i < in_start_component_.size(); ++i)
+    in_start_component_[i] = world_->component[i] == start_component_ ? 1 : 0;
   const int side = knowledge_.blockSideCells();
   if (side > 0) {
     const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
@@ -392,8 +395,7 @@ bool Simulation::step() {
     const BeamResult r = knowledge_.scanBeam(world_->truth, {pose_.x, pose_.y},
                                              pose_.theta + scanner_.beamAngle(beam_index_),
                                              config_.scanner, &newly_free_);
-    for (const std::uint32_t i : newly_free_)
-      if (world_->component[i] == start_component_) ++known_free_in_component_;
+    for (const std::uint32_t i : newly_free_) known_free_in_component_ += in_start_component_[i];
     if (r.changed > 0) last_progress_s_ = time_s_;
     beam_fired_ = r.visited > 0;
     beam_end_ = r.end;

@@ -183,6 +183,9 @@ class Simulation {
   std::int32_t start_component_ = -1;
   std::size_t start_component_size_ = 0;
   std::size_t known_free_in_component_ = 0;
+  // 1 where the truth's cell is in the start's component: a byte, not the 32-bit label, so
+  // that counting each newly known cell misses the cache less often.
+  std::vector<std::uint8_t> in_start_component_;
   // Per knowledge-map block: free cells of the start component.
   std::vector<std::uint32_t> component_free_in_block_;
 
