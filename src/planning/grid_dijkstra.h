@@ -143,8 +143,20 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     // Each cell popped here queues at most 4 cells in each: room for all, once per level.
     q_orth.reserve(4 * bucket.count);
     q_diag.reserve(4 * bucket.count);
-    while (bucket.count != 0) {
-      const std::uint32_t c = bucket.cells[--bucket.count];
+    // The three counts live in registers for the level (the buckets are distinct: O and D are
+    // below K) and are written back before anything reads them (the level's end, a goal).
+    const std::uint32_t* const pop = bucket.cells.data();
+    std::size_t left = bucket.count;
+    std::uint32_t* const qo = q_orth.cells.data();
+    std::uint32_t* const qd = q_diag.cells.data();
+    std::size_t no = q_orth.count, nd = q_diag.count;
+    auto writeBack = [&] {
+      bucket.count = left;
+      q_orth.count = no;
+      q_diag.count = nd;
+    };
+    while (left != 0) {
+      const std::uint32_t c = pop[--left];
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
 
@@ -167,11 +179,9 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
       // there): whether a neighbour improves is data-dependent and poorly predicted, so store
       // each candidate and keep it by advancing the count by 0 or 1. Interior cells have all
       // 8 neighbours on the grid, so every load is in bounds.
-      auto relaxFour = [&](DijkstraWorkspace::Bucket& q, int first, unsigned allowed,
+      auto relaxFour = [&](std::uint32_t* qc, std::size_t& count, int first, unsigned allowed,
                            std::uint64_t d) {
         const auto dd = static_cast<std::uint32_t>(d);
-        std::uint32_t* const qc = q.cells.data();
-        std::size_t count = q.count;
         for (int k = 0; k < 4; ++k) {
           const auto n =
               static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[first + k]);
@@ -181,13 +191,12 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           qc[count] = n;
           count += better ? 1 : 0;
         }
-        q.count = count;
       };
       if constexpr (kHasOpen) {
         // Open space, the common case: all 8 neighbours traversable, none a goal.
         if (interior && both_fit && view.openAround(c, stride)) {
-          relaxFour(q_orth, 0, 15u, d_orth);
-          relaxFour(q_diag, 4, 15u, d_diag);
+          relaxFour(qo, no, 0, 15u, d_orth);
+          relaxFour(qd, nd, 4, 15u, d_diag);
           continue;
         }
       }
@@ -197,11 +206,13 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           unsigned goal = 0;
           view.neighbourMasks(c, offset, trav, goal);
           // Goal test first, so a goal cell's neighbours are not queued after it.
-          if (goal)
+          if (goal) {
+            writeBack();
             return found(c,
                          static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
                                                     offset[__builtin_ctz(goal)]),
                          cur);
+          }
         }
       }
       if (!kHasMasks || !interior) {
@@ -219,7 +230,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         // never traversable, so an all-traversable neighbourhood needs no test.
         for (int k = 0; k < 8 && trav != 0xFFu; ++k) {
           const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
-          if (inside[k] && !(trav >> k & 1u) && view.goal(n)) return found(c, n, cur);
+          if (inside[k] && !(trav >> k & 1u) && view.goal(n)) {
+            writeBack();
+            return found(c, n, cur);
+          }
         }
       }
       // Settled neighbours have dist <= cur < the new distance, so the test skips them too.
@@ -229,8 +243,8 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
                                    (((o >> 2) & (o >> 3)) & 1u) << 2 | ((o & (o >> 3)) & 1u) << 3;
       const unsigned diag = (trav >> 4) & corner_free;
       if (interior && both_fit) {
-        relaxFour(q_orth, 0, o, d_orth);
-        relaxFour(q_diag, 4, diag, d_diag);
+        relaxFour(qo, no, 0, o, d_orth);
+        relaxFour(qd, nd, 4, diag, d_diag);
         continue;
       }
       for (unsigned m = o; m; m &= m - 1) {
@@ -242,7 +256,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           continue;
         }
         dist[n] = static_cast<std::uint32_t>(d_orth);
-        q_orth.push(n);
+        qo[no++] = n;  // room reserved for the level
       }
       for (unsigned m = diag; m; m &= m - 1) {
         const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
@@ -253,11 +267,12 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           continue;
         }
         dist[n] = static_cast<std::uint32_t>(d_diag);
-        q_diag.push(n);
+        qd[nd++] = n;
       }
     }
     // A bucket filled before this level (from the other kind of step) is listed already;
     // listing it again is harmless (the smaller head pops both).
+    writeBack();
     if (!q_orth.empty()) orth_levels[orth_tail++ % kRing] = static_cast<std::uint32_t>(d_orth);
     if (!q_diag.empty()) diag_levels[diag_tail++ % kRing] = static_cast<std::uint32_t>(d_diag);
     const bool any_orth = orth_head != orth_tail, any_diag = diag_head != diag_tail;
