@@ -474,7 +474,29 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
     }
     return true;
   };
+  // A steep beam meets a new cache line of every per-cell array at each cell, which no
+  // hardware prefetcher follows: ask for the lines of the cell kAhead major steps on (its
+  // minor coordinate rounded) in the four arrays a newly known cell reads. Integer addresses,
+  // so a prefetch past an array's end is harmless.
+  constexpr int kAhead = 24;
+  const int adx = std::abs(b.x - a.x), ady = std::abs(b.y - a.y);
+  const std::ptrdiff_t ahead = [&] {
+    const bool x_major = adx >= ady;
+    const long long dmaj = x_major ? adx : ady, dmin = x_major ? ady : adx;
+    if (dmaj == 0) return std::ptrdiff_t{0};
+    const std::ptrdiff_t minor = static_cast<std::ptrdiff_t>((kAhead * dmin + dmaj / 2) / dmaj);
+    const std::ptrdiff_t sx = b.x >= a.x ? 1 : -1, sy = b.y >= a.y ? g.width : -g.width;
+    return x_major ? kAhead * sx + minor * sy : kAhead * sy + minor * sx;
+  }();
+  const auto pf = [ahead](const void* base, std::size_t i) {
+    __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(base) + i +
+                                                     static_cast<std::size_t>(ahead)));
+  };
   const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
+    pf(s, i);
+    pf(t, i);
+    pf(near_obstacles_.data(), i);
+    pf(passage_.data(), i);
     // Known cells were read from this same (static) truth, so they answer without reading it:
     // the steady state costs one byte load per cell.
     const CellState k = s[i];
