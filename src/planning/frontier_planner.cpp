@@ -15,8 +15,7 @@ FrontierPlan planClosestFrontier(const KnowledgeMap& map, Cell robot_cell, Dijks
   FrontierPlan plan;
   plan.search = closestFrontier(map, robot_cell, ws, search);
   if (plan.search.found) {
-    plan.smoothed = smoothPath(plan.search.path, map.geometry(),
-                               plannerPredicate(map, search.cross_thin_unknown), smoothing);
+    plan.smoothed = smoothPath(plan.search.path, map, search.cross_thin_unknown, smoothing);
   }
   return plan;
 }

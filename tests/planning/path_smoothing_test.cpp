@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mapping/knowledge_map.h"
+#include "planning/frontier_planner.h"
 #include "planning/frontier_search.h"
 #include "planning/grid_mask.h"
 #include "sensor/scanner.h"
@@ -290,10 +291,7 @@ TEST(SmoothPath, KnowledgeMapOverloadEqualsThePredicateVersion) {
       const FrontierSearchResult r = closestFrontier(map, g.toCell(p.x, p.y), ws);
       if (!r.found || r.path.size() < 3) continue;
       for (const bool cross : {true, false}) {
-        const CellPredicate pred = [&map, &g, cross](Cell c) {
-          return plannerTraversable(map, g.index(c), cross);
-        };
-        const SmoothedPath a = smoothPath(r.path, g, pred);
+        const SmoothedPath a = smoothPath(r.path, g, plannerPredicate(map, cross));
         const SmoothedPath b = smoothPath(r.path, map, cross);
         ASSERT_EQ(a.polyline.size(), b.polyline.size());
         for (std::size_t i = 0; i < a.polyline.size(); ++i) {
