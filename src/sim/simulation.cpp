@@ -106,7 +106,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
         const std::size_t b =
             static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
             static_cast<std::size_t>(x / side);
-        if (world_->component.at({x, y}) == start_component_) ++component_free_in_block_[b];
+        component_free_in_block_[b] += in_start_component_[g.index({x, y})];
       }
     }
   }
