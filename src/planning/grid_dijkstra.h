@@ -40,20 +40,26 @@ struct GridSearchOutcome {
 /// Division of 32-bit cell indices by a fixed grid width with one multiplication (the
 /// search's row of a cell): m = ceil(2^(32 + l) / w) with 2^(l - 1) < w <= 2^l gives
 /// floor(c m / 2^(32 + l)) = floor(c / w) for every 32-bit c (Granlund and Montgomery 1994).
+/// m is kept shifted left by 32 - l (it still fits in 64 bits for w >= 2), so the quotient is
+/// the high half of one 64 x 64-bit product, with no variable shift; width 1 adds c itself.
 class RowOfIndex {
  public:
   explicit RowOfIndex(std::uint32_t width) {
-    l_ = width > 1 ? 32 - static_cast<unsigned>(__builtin_clz(width - 1)) : 0;
-    m_ = static_cast<std::uint64_t>(((Wide{1} << (32 + l_)) + width - 1) / width);
+    if (width <= 1) {
+      identity_ = ~std::uint32_t{0};
+      return;
+    }
+    const unsigned l = 32 - static_cast<unsigned>(__builtin_clz(width - 1));
+    m_ = static_cast<std::uint64_t>(((Wide{1} << (32 + l)) + width - 1) / width) << (32 - l);
   }
   std::uint32_t operator()(std::uint32_t c) const {
-    return static_cast<std::uint32_t>((Wide{c} * m_) >> (32 + l_));
+    return static_cast<std::uint32_t>((Wide{c} * m_) >> 64) + (c & identity_);
   }
 
  private:
   __extension__ typedef unsigned __int128 Wide;
-  std::uint64_t m_ = 0;  // up to 33 bits
-  unsigned l_ = 0;
+  std::uint64_t m_ = 0;
+  std::uint32_t identity_ = 0;  // all ones for width 1 (m_ = 0), else 0
 };
 
 /// The 8 grid directions in a fixed order: E, N, W, S, NE, NW, SW, SE.
