@@ -26,28 +26,7 @@ void DijkstraWorkspace::begin(int width, int height) {
   x_lo_ = width, x_hi_ = -1, y_lo_ = height, y_hi_ = -1;
   stop_distance_ = kUnreachedDistance;
   unpopped_at_stop_.clear();
-  for (auto& b : buckets_) b.count = 0;
-}
-
-std::size_t DijkstraWorkspace::stopAt(std::uint32_t d) {
-  stop_distance_ = d;
-  // Bucket (d + k) % kBucketCount holds distance d + k; an entry is live iff it matches its
-  // cell's distance (each cell has at most one live entry).
-  std::size_t queued = 0;
-  const std::size_t b0 = d % kBucketCount;
-  for (std::size_t k = 0; k < kBucketCount; ++k) {
-    auto& bucket = buckets_[(b0 + k) % kBucketCount];
-    const std::uint64_t dk = std::uint64_t{d} + k;
-    for (std::size_t j = 0; j < bucket.count; ++j) {
-      const std::uint32_t i = bucket.cells[j];
-      if (dist_[i] != dk) continue;
-      ++queued;
-      if (k == 0) unpopped_at_stop_.push_back(i);
-    }
-    bucket.count = 0;
-  }
-  std::sort(unpopped_at_stop_.begin(), unpopped_at_stop_.end());
-  return queued;
+  orthogonal_.tail = diagonal_.tail = 0;
 }
 
 SearchMark DijkstraWorkspace::mark(std::size_t i) const {

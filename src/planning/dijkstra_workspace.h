@@ -24,13 +24,13 @@ inline constexpr std::uint32_t kUnreachedDistance = std::numeric_limits<std::uin
 /// What the last search did with a cell (for drawing the paper's Fig. 2).
 enum class SearchMark : std::uint8_t { Untouched = 0, Queued = 1, Settled = 2 };
 
-/// Reusable memory of the grid Dijkstra: one 32-bit distance per cell and the bucket queue.
+/// Reusable memory of the grid Dijkstra: one 32-bit distance per cell and the queue.
 /// Nothing is reallocated per plan unless the grid size changes; starting a search resets
 /// only the bounding box of the cells the previous one reached. The field stays readable
 /// until the next search.
 ///
-/// No per-cell state besides the distance: a queue entry is live iff its bucket distance
-/// equals the cell's distance, and a cell is settled iff its distance is below the distance
+/// No per-cell state besides the distance: a queue entry is live iff the distance of its
+/// segment equals the cell's distance, and a cell is settled iff its distance is below the distance
 /// where the search stopped (ties at that distance are recorded when it stops).
 class DijkstraWorkspace {
  public:
@@ -71,27 +71,30 @@ class DijkstraWorkspace {
   }
   /// Records the number of cells reached (settled + queued).
   void setReached(std::size_t n) { reached_ = n; }
-  /// One bucket of the queue: 'cells' is grown ahead (its size is the capacity) so the search
-  /// can store a candidate unconditionally and keep it by advancing 'count' by 0 or 1.
-  struct Bucket {
+  /// One of the search's two FIFO streams of queued cells (see gridDijkstra): entries
+  /// [0, tail), in segments of one distance each. 'cells' is grown ahead (its size is the
+  /// capacity) so the search can store a candidate unconditionally and keep it by advancing
+  /// the tail by 0 or 1.
+  struct Stream {
     std::vector<std::uint32_t> cells;
-    std::size_t count = 0;
-    bool empty() const { return count == 0; }
+    std::size_t tail = 0;
     /// Makes room for 'n' more entries.
     void reserve(std::size_t n) {
-      if (count + n > cells.size()) cells.resize(std::max<std::size_t>(64, 2 * (count + n)));
-    }
-    void push(std::uint32_t c) {
-      reserve(1);
-      cells[count++] = c;
+      if (tail + n > cells.size()) cells.resize(std::max<std::size_t>(1024, 2 * (tail + n)));
     }
   };
-  /// Bucket number 'b' (0 <= b < kBucketCount); distance d lives in bucket d % kBucketCount.
-  Bucket& bucket(std::size_t b) { return buckets_[b]; }
-  /// Records that the search stopped while popping distance 'd': the live entries left in
-  /// the buckets stay queued (those at exactly 'd' are remembered for mark()). Empties all
-  /// buckets, keeping their capacity, and returns the number of queued cells.
-  std::size_t stopAt(std::uint32_t d);
+  /// The stream of cells reached by an orthogonal step.
+  Stream& orthogonalStream() { return orthogonal_; }
+  /// The stream of cells reached by a diagonal step.
+  Stream& diagonalStream() { return diagonal_; }
+  /// Where the search that stopped while popping distance 'd' lists the live entries at
+  /// exactly 'd' it left queued (any order), before calling stoppedAt(d).
+  std::vector<std::uint32_t>& unpoppedAtStop() { return unpopped_at_stop_; }
+  /// Records that the search stopped while popping distance 'd'.
+  void stoppedAt(std::uint32_t d) {
+    stop_distance_ = d;
+    std::sort(unpopped_at_stop_.begin(), unpopped_at_stop_.end());
+  }
 
   /// Scratch for the caller's per-block goal-distance bounds (see closestFrontier), kept here
   /// so that repeated searches reuse its memory.
@@ -99,10 +102,6 @@ class DijkstraWorkspace {
   /// Scratch for the same bounds over all candidate blocks of the map (kUnreachedDistance
   /// outside the search's window; the caller restores that after each search).
   std::vector<std::uint32_t>& mapBlockBounds() { return map_block_bounds_; }
-
-  /// Number of circular buckets: one more than the largest step cost, so live entries
-  /// (distances in [cur, cur + kDiagonalStepCost]) never share a bucket with another distance.
-  static constexpr std::size_t kBucketCount = kDiagonalStepCost + 1;
 
  private:
   int width_ = 0, height_ = 0;
@@ -114,7 +113,7 @@ class DijkstraWorkspace {
   // at exactly that distance that were still queued, sorted.
   std::uint32_t stop_distance_ = kUnreachedDistance;
   std::vector<std::uint32_t> unpopped_at_stop_;
-  std::vector<Bucket> buckets_ = std::vector<Bucket>(kBucketCount);
+  Stream orthogonal_, diagonal_;
   std::vector<std::uint32_t> goal_bounds_;
   std::vector<std::uint32_t> map_block_bounds_;
 };

@@ -73,7 +73,7 @@ inline constexpr int kDiagonalComponents[4][2] = {{0, 1}, {2, 1}, {2, 3}, {0, 3}
 
 /// Dijkstra over the view's traversable cells from 'start' (which must be traversable):
 /// 8-connected, kOrthogonalStepCost / kDiagonalStepCost per step, a diagonal step only if both
-/// orthogonal neighbours are traversable (no corner cutting). A dial bucket queue keeps pops
+/// orthogonal neighbours are traversable (no corner cutting). A bucket queue keeps pops
 /// O(1). It stops at the first popped cell that has an 8-neighbour goal cell; without goals it
 /// settles the whole reachable component. The distance field stays in 'ws'.
 template <class View>
@@ -92,35 +92,51 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   int x_lo = static_cast<int>(start % static_cast<std::uint32_t>(w)), x_hi = x_lo;
   int y_lo = static_cast<int>(start / static_cast<std::uint32_t>(w)), y_hi = y_lo;
   dist[start] = 0;
-  ws.bucket(0).push(start);
-  auto finish = [&](std::uint64_t stop_distance) {
+  auto finish = [&](std::size_t queued) {
     out.settled = settled;
     // Reached cells are neighbours of settled ones: the settled box grown by one holds them.
     ws.recordReached(std::max(0, x_lo - 1), std::min(w - 1, x_hi + 1), std::max(0, y_lo - 1),
                      std::min(h - 1, y_hi + 1));
-    out.queued = out.found ? ws.stopAt(static_cast<std::uint32_t>(stop_distance)) : 0;
+    out.queued = queued;
     ws.setReached(settled + out.queued);
     return out;
   };
-  // Cell 'c', popped at distance 'd', is next to goal cell 'frontier': the search ends.
-  auto found = [&](std::uint32_t c, std::uint32_t frontier, std::uint64_t d) {
-    out.found = true;
-    out.goal = c;
-    out.frontier = frontier;
-    out.scaled_distance = static_cast<std::uint32_t>(d);
-    return finish(d);
+  // Distances are sums of 2378s and 3363s, so most distances between two that occur do not,
+  // and the next one is found without looking at them: a level (distance) popped at 'cur'
+  // can only queue cells at cur + O and cur + D, and levels are popped in increasing order,
+  // so the levels that received an orthogonal step form an increasing sequence, and so do
+  // those that received a diagonal one. Each kind of step appends its cells to its own FIFO
+  // stream (sequential memory) in one segment per level; two rings list the segments, and
+  // the next level is the smaller head (a level in both is popped from both).
+  constexpr std::uint32_t kRing = 4096;  // > the levels in flight: at most D + 1 per ring
+  static_assert(kRing > kDiagonalStepCost + 1);
+  struct Level {
+    std::uint32_t d;      // distance of the segment's cells
+    std::uint32_t start;  // first entry of the segment in its stream
   };
-  // Distances are sums of 2378s and 3363s, so most buckets between two distances are empty,
-  // and the next distance is found without looking at them: a level (distance) popped at
-  // 'cur' can only fill the buckets of cur + O and cur + D, and levels are popped in
-  // increasing order, so the levels that received an orthogonal step form an increasing
-  // sequence, and so do those that received a diagonal one. Two FIFO rings of levels; the
-  // next level is the smaller head (a level in both is popped from both).
-  constexpr std::size_t K = DijkstraWorkspace::kBucketCount;
-  constexpr std::uint32_t kRing = 4096;  // > the levels in flight: at most K per ring
-  static_assert(kRing > K);
-  std::uint32_t orth_levels[kRing], diag_levels[kRing];
+  // Offsets are 32-bit: a stream never holds more entries than 8 per cell of the grid.
+  Level orth_levels[kRing], diag_levels[kRing];
   std::uint32_t orth_head = 0, orth_tail = 0, diag_head = 0, diag_tail = 0;
+  DijkstraWorkspace::Stream& orth_stream = ws.orthogonalStream();
+  DijkstraWorkspace::Stream& diag_stream = ws.diagonalStream();
+  orth_stream.reserve(1);
+  orth_stream.cells[orth_stream.tail++] = start;
+  orth_levels[orth_tail++ % kRing] = {0, 0};
+  // The entries before a stream's first listed segment are consumed: once they outnumber the
+  // live ones (so each entry is moved at most once on average), the live ones move to the
+  // front, which keeps the streams' memory small and in cache.
+  constexpr std::size_t kCompactAfter = 1 << 14;
+  auto compact = [&](DijkstraWorkspace::Stream& st, Level* ring, std::uint32_t head,
+                     std::uint32_t tail) {
+    if (st.tail < kCompactAfter) return;
+    const std::size_t first = head != tail ? ring[head % kRing].start : st.tail;
+    if (first < kCompactAfter || first < st.tail - first) return;
+    std::copy(st.cells.begin() + static_cast<std::ptrdiff_t>(first),
+              st.cells.begin() + static_cast<std::ptrdiff_t>(st.tail), st.cells.begin());
+    st.tail -= first;
+    for (std::uint32_t k = head; k != tail; ++k)
+      ring[k % kRing].start -= static_cast<std::uint32_t>(first);
+  };
   // Views that can classify a whole interior neighbourhood at once (KnowledgeMapView).
   constexpr bool kHasMasks = requires(unsigned m) {
     view.neighbourMasks(start, offset, m, m);
@@ -133,35 +149,98 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   constexpr bool kHasOpen = requires(std::ptrdiff_t s) {
     { view.openAround(start, s) } -> std::convertible_to<bool>;
   };
-  std::size_t b = 0;  // bucket of distance 'cur'
-  for (std::uint64_t cur = 0;;) {
-    DijkstraWorkspace::Bucket& bucket = ws.bucket(b);
-    // Every neighbour of a cell popped at 'cur' goes to one of two buckets: cur + O or cur + D.
-    const std::size_t b_orth =
-        b + kOrthogonalStepCost >= K ? b + kOrthogonalStepCost - K : b + kOrthogonalStepCost;
-    const std::size_t b_diag =
-        b + kDiagonalStepCost >= K ? b + kDiagonalStepCost - K : b + kDiagonalStepCost;
-    DijkstraWorkspace::Bucket& q_orth = ws.bucket(b_orth);
-    DijkstraWorkspace::Bucket& q_diag = ws.bucket(b_diag);
-    const std::uint64_t d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
+  // The level being popped and its segments (see below), declared here for found().
+  std::uint64_t cur = 0, d_orth = 0, d_diag = 0;
+  std::size_t o_begin = 0, o_end = 0, d_begin = 0, d_end = 0, o_new = 0, d_new = 0;
+  std::uint32_t* qo = nullptr;
+  std::uint32_t* qd = nullptr;
+  // Cell 'c', popped at the current level from segment 'part' (0: orthogonal, 1: diagonal) with
+  // 'left' entries of it still unpopped, is next to goal cell 'frontier': the search ends. The live
+  // entries still queued are counted; those at this level are listed for mark(). Out of
+  // line, so that the loop's own state need not live in memory.
+  auto found = [&](std::uint32_t c, std::uint32_t frontier, int part, std::size_t left,
+                   std::size_t o_tail, std::size_t d_tail) __attribute__((noinline, cold)) {
+    orth_stream.tail = o_tail;
+    diag_stream.tail = d_tail;
+    out.found = true;
+    out.goal = c;
+    out.frontier = frontier;
+    out.scaled_distance = static_cast<std::uint32_t>(cur);
+    std::vector<std::uint32_t>& ties = ws.unpoppedAtStop();
+    std::size_t queued = 0;
+    auto scan = [&](const std::uint32_t* cells, std::size_t from, std::size_t to, std::uint64_t d) {
+      for (std::size_t k = from; k < to; ++k) {
+        if (dist[cells[k]] != d) continue;
+        ++queued;
+        if (d == cur) ties.push_back(cells[k]);
+      }
+    };
+    if (part == 0) {
+      scan(qo, o_begin, o_begin + left, cur);
+      scan(qd, d_begin, d_end, cur);
+    } else {
+      scan(qd, d_begin, d_begin + left, cur);
+    }
+    for (std::uint32_t k = orth_head; k != orth_tail; ++k)
+      scan(qo, orth_levels[k % kRing].start,
+           k + 1 != orth_tail ? orth_levels[(k + 1) % kRing].start : o_new,
+           orth_levels[k % kRing].d);
+    for (std::uint32_t k = diag_head; k != diag_tail; ++k)
+      scan(qd, diag_levels[k % kRing].start,
+           k + 1 != diag_tail ? diag_levels[(k + 1) % kRing].start : d_new,
+           diag_levels[k % kRing].d);
+    scan(qo, o_new, o_tail, d_orth);
+    scan(qd, d_new, d_tail, d_diag);
+    ws.stoppedAt(static_cast<std::uint32_t>(cur));
+    return finish(queued);
+  };
+  for (;;) {
+    if (orth_head == orth_tail && diag_head == diag_tail) break;
+    compact(orth_stream, orth_levels, orth_head, orth_tail);
+    compact(diag_stream, diag_levels, diag_head, diag_tail);
+    const std::uint32_t next_orth =
+        orth_head != orth_tail ? orth_levels[orth_head % kRing].d : kUnreachedDistance;
+    const std::uint32_t next_diag =
+        diag_head != diag_tail ? diag_levels[diag_head % kRing].d : kUnreachedDistance;
+    const std::uint32_t level = std::min(next_orth, next_diag);
+    cur = level;
+    // This level's segments: [o_begin, o_end) of the orthogonal stream, [d_begin, d_end) of
+    // the diagonal one (either may be empty).
+    o_begin = o_end = d_begin = d_end = 0;
+    if (next_orth == level) {
+      o_begin = orth_levels[orth_head++ % kRing].start;
+      o_end = orth_head != orth_tail ? orth_levels[orth_head % kRing].start : orth_stream.tail;
+    }
+    if (next_diag == level) {
+      d_begin = diag_levels[diag_head++ % kRing].start;
+      d_end = diag_head != diag_tail ? diag_levels[diag_head % kRing].start : diag_stream.tail;
+    }
+    d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
     const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
     const bool both_fit = orth_fits && diag_fits;
-    // Each cell popped here queues at most 4 cells in each: room for all, once per level.
-    q_orth.reserve(4 * bucket.count);
-    q_diag.reserve(4 * bucket.count);
-    // The three counts live in registers for the level (the buckets are distinct: O and D are
-    // below K) and are written back before anything reads them (the level's end, a goal).
-    const std::uint32_t* const pop = bucket.cells.data();
-    std::size_t left = bucket.count;
-    std::uint32_t* const qo = q_orth.cells.data();
-    std::uint32_t* const qd = q_diag.cells.data();
-    std::size_t no = q_orth.count, nd = q_diag.count;
-    auto writeBack = [&] {
-      bucket.count = left;
-      q_orth.count = no;
-      q_diag.count = nd;
-    };
-    while (left != 0) {
+    // Each cell popped here queues at most 4 cells in each stream: room for all, once per
+    // level (no reallocation while the level's own segments are read).
+    const std::size_t level_entries = (o_end - o_begin) + (d_end - d_begin);
+    orth_stream.reserve(4 * level_entries);
+    diag_stream.reserve(4 * level_entries);
+    qo = orth_stream.cells.data();
+    qd = diag_stream.cells.data();
+    // The tails live in registers for the level and are written back at its end or at a goal.
+    o_new = orth_stream.tail, d_new = diag_stream.tail;
+    std::size_t no = o_new, nd = d_new;
+    // A level is popped last in first out, as one bucket holding its diagonal segment (filled
+    // first, from level cur - D) and then its orthogonal one (from cur - O) would be.
+    int part = 0;
+    std::size_t left = o_end - o_begin;
+    const std::uint32_t* pop = qo + o_begin;
+    for (;;) {
+      if (left == 0) {
+        if (part == 1) break;
+        part = 1;
+        left = d_end - d_begin;
+        pop = qd + d_begin;
+        continue;
+      }
       const std::uint32_t c = pop[--left];
       // A cell is queued again when its distance improves; the older entry is stale.
       if (dist[c] != cur) continue;
@@ -213,11 +292,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           view.neighbourMasks(c, offset, trav, goal);
           // Goal test first, so a goal cell's neighbours are not queued after it.
           if (goal) {
-            writeBack();
             return found(c,
                          static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
                                                     offset[__builtin_ctz(goal)]),
-                         cur);
+                         part, left, no, nd);
           }
         }
       }
@@ -237,8 +315,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         for (int k = 0; k < 8 && trav != 0xFFu; ++k) {
           const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
           if (inside[k] && !(trav >> k & 1u) && view.goal(n)) {
-            writeBack();
-            return found(c, n, cur);
+            return found(c, n, part, left, no, nd);
           }
         }
       }
@@ -276,21 +353,14 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         qd[nd++] = n;
       }
     }
-    // A bucket filled before this level (from the other kind of step) is listed already;
-    // listing it again is harmless (the smaller head pops both).
-    writeBack();
-    if (!q_orth.empty()) orth_levels[orth_tail++ % kRing] = static_cast<std::uint32_t>(d_orth);
-    if (!q_diag.empty()) diag_levels[diag_tail++ % kRing] = static_cast<std::uint32_t>(d_diag);
-    const bool any_orth = orth_head != orth_tail, any_diag = diag_head != diag_tail;
-    if (!any_orth && !any_diag) break;
-    const std::uint32_t next_orth = any_orth ? orth_levels[orth_head % kRing] : kUnreachedDistance;
-    const std::uint32_t next_diag = any_diag ? diag_levels[diag_head % kRing] : kUnreachedDistance;
-    const std::uint32_t next = std::min(next_orth, next_diag);
-    orth_head += next_orth == next ? 1 : 0;
-    diag_head += next_diag == next ? 1 : 0;
-    b += next - cur;
-    if (b >= K) b -= K;
-    cur = next;
+    orth_stream.tail = no;
+    diag_stream.tail = nd;
+    if (no > o_new)
+      orth_levels[orth_tail++ % kRing] = {static_cast<std::uint32_t>(d_orth),
+                                          static_cast<std::uint32_t>(o_new)};
+    if (nd > d_new)
+      diag_levels[diag_tail++ % kRing] = {static_cast<std::uint32_t>(d_diag),
+                                          static_cast<std::uint32_t>(d_new)};
   }
   return finish(0);
 }
