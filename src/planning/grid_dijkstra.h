@@ -156,8 +156,8 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
   std::uint32_t* qd = nullptr;
   // Cell 'c', popped at the current level from segment 'part' (0: orthogonal, 1: diagonal) with
   // 'left' entries of it still unpopped, is next to goal cell 'frontier': the search ends. The live
-  // entries still queued are counted; those at this level are listed for mark(). Out of
-  // line, so that the loop's own state need not live in memory.
+  // entries still queued are counted (returned); those at this level are listed for mark().
+  // Out of line, so that the loop's own state need not live in memory.
   auto found = [&](std::uint32_t c, std::uint32_t frontier, int part, std::size_t left,
                    std::size_t o_tail, std::size_t d_tail) __attribute__((noinline, cold)) {
     orth_stream.tail = o_tail;
@@ -192,7 +192,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
     scan(qo, o_new, o_tail, d_orth);
     scan(qd, d_new, d_tail, d_diag);
     ws.stoppedAt(static_cast<std::uint32_t>(cur));
-    return finish(queued);
+    return queued;
   };
   for (;;) {
     if (orth_head == orth_tail && diag_head == diag_tail) break;
@@ -292,10 +292,10 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
           view.neighbourMasks(c, offset, trav, goal);
           // Goal test first, so a goal cell's neighbours are not queued after it.
           if (goal) {
-            return found(c,
-                         static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
-                                                    offset[__builtin_ctz(goal)]),
-                         part, left, no, nd);
+            return finish(found(c,
+                                static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) +
+                                                           offset[__builtin_ctz(goal)]),
+                                part, left, no, nd));
           }
         }
       }
@@ -315,7 +315,7 @@ GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWo
         for (int k = 0; k < 8 && trav != 0xFFu; ++k) {
           const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(c) + offset[k]);
           if (inside[k] && !(trav >> k & 1u) && view.goal(n)) {
-            return found(c, n, part, left, no, nd);
+            return finish(found(c, n, part, left, no, nd));
           }
         }
       }
