@@ -104,9 +104,52 @@ bool pieceInCSpaceImpl(const PathSegment& piece, const GridGeometry& g,
   return true;
 }
 
+// A superset of the cells pieceInCSpaceImpl reads for the line a -> b: those meeting the
+// segment grown by kGrow cells in x and y (its sampling boxes reach res/8 + 1e-9 res from the
+// segment; the rest is a margin for rounding). Rows are walked from b back to a, where a
+// probe of the line-of-sight search usually fails. Much cheaper than the sampling: a few
+// operations per row and one test per cell.
+template <class Traversable>
+bool segmentSurelyInCSpaceImpl(Vec2 a, Vec2 b, const GridGeometry& g,
+                               const Traversable& traversable) {
+  constexpr double kGrow = 0.125 + 1e-3;  // [cells]
+  const double inv = 1.0 / g.resolution;
+  const double ax = (a.x - g.origin_x) * inv, ay = (a.y - g.origin_y) * inv;
+  const double bx = (b.x - g.origin_x) * inv, by = (b.y - g.origin_y) * inv;
+  if (!(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by)))
+    return false;
+  const double y_min = std::floor(std::min(ay, by) - kGrow);
+  const double y_max = std::floor(std::max(ay, by) + kGrow);
+  if (y_min < 0.0 || y_max >= g.height) return false;
+  // A segment this close to horizontal takes its whole x extent in every row (1 or 2 rows),
+  // so the row clipping below is never ill-conditioned.
+  const bool flat = std::abs(by - ay) < 1e-3;
+  const int y0 = static_cast<int>(y_min), y1 = static_cast<int>(y_max);
+  const int step = by >= ay ? -1 : 1;
+  for (int y = by >= ay ? y1 : y0;; y += step) {
+    double xa = std::min(ax, bx), xb = std::max(ax, bx);
+    if (!flat) {
+      // The part of the segment within [y - kGrow, y + 1 + kGrow].
+      double s0 = (y - kGrow - ay) / (by - ay), s1 = (y + 1 + kGrow - ay) / (by - ay);
+      if (s0 > s1) std::swap(s0, s1);
+      s0 = std::max(s0, 0.0), s1 = std::min(s1, 1.0);
+      const double x0 = ax + s0 * (bx - ax), x1 = ax + s1 * (bx - ax);
+      xa = std::min(x0, x1), xb = std::max(x0, x1);
+    }
+    const double x_lo = std::floor(xa - kGrow), x_hi = std::floor(xb + kGrow);
+    if (x_lo < 0.0 || x_hi >= g.width) return false;
+    for (int x = static_cast<int>(x_lo); x <= static_cast<int>(x_hi); ++x)
+      if (!traversable(Cell{x, y})) return false;
+    if (y == (by >= ay ? y0 : y1)) break;
+  }
+  return true;
+}
+
 template <class Traversable>
 bool segmentInCSpaceImpl(Vec2 a, Vec2 b, const GridGeometry& geometry,
                          const Traversable& traversable) {
+  // The quick superset test decides most visible segments; the sampling decides the rest.
+  if (segmentSurelyInCSpaceImpl(a, b, geometry, traversable)) return true;
   const Vec2 d = sub(b, a);
   return pieceInCSpaceImpl({a, std::atan2(d.y, d.x), 0.0, norm(d)}, geometry, traversable);
 }
@@ -241,6 +284,11 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& g,
 bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
                      const CellPredicate& traversable) {
   return segmentInCSpaceImpl(a, b, geometry, traversable);
+}
+
+bool segmentSurelyInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
+                           const CellPredicate& traversable) {
+  return segmentSurelyInCSpaceImpl(a, b, geometry, traversable);
 }
 
 std::vector<Vec2> shortenPath(const std::vector<Cell>& grid_path, const GridGeometry& g,

@@ -50,6 +50,11 @@ bool pieceInCSpace(const PathSegment& piece, const GridGeometry& geometry,
 /// pieceInCSpace for the straight segment a -> b.
 bool segmentInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
                      const CellPredicate& traversable);
+/// A quick sufficient test for segmentInCSpace (which tries it first): true only if every
+/// cell meeting the segment a -> b grown by a little over resolution/8 in x and y, a
+/// superset of the cells segmentInCSpace reads, is inside the grid and traversable.
+bool segmentSurelyInCSpace(Vec2 a, Vec2 b, const GridGeometry& geometry,
+                           const CellPredicate& traversable);
 
 /// Greedy line-of-sight shortening: from each kept point, jumps to a farthest grid-path cell
 /// whose centre is visible in C-space (exponential then binary search over the path index),

@@ -69,6 +69,62 @@ TEST(SegmentInCSpace, ThickLineForbidsCuttingACorner) {
   EXPECT_FALSE(segmentInCSpace(g.cellCenter({0, 3}), {0.05, 0.45}, g, t));
 }
 
+TEST(SegmentInCSpace, QuickTestImpliesTheSampledOne) {
+  // Random segments (cell centres, arbitrary points, axis-parallel and near-flat ones) over a
+  // grid with scattered blocked cells and a nonzero origin: whenever the quick superset test
+  // says yes, the sampled test does too, and segmentInCSpace (quick test, then sampling)
+  // always agrees with the sampling alone.
+  GridGeometry g = geom(60, 50, 0.05);
+  g.origin_x = -1.3;
+  g.origin_y = 0.7;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(g.origin_x - 0.1, g.origin_x + 60 * 0.05 + 0.1);
+  std::uniform_real_distribution<double> uy(g.origin_y - 0.1, g.origin_y + 50 * 0.05 + 0.1);
+  int quick_yes = 0, sampled_yes = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    GridMask m(g.width, g.height);
+    for (int k = 0; k < 6 + trial; ++k)
+      m.setTraversable({static_cast<int>(rng() % 60), static_cast<int>(rng() % 50)}, false);
+    const CellPredicate t = maskPredicate(m);
+    for (int i = 0; i < 500; ++i) {
+      Vec2 a{ux(rng), uy(rng)}, b{ux(rng), uy(rng)};
+      switch (i % 5) {
+        case 0:  // cell centres, as the shortening uses
+          a = g.cellCenter({static_cast<int>(rng() % 60), static_cast<int>(rng() % 50)});
+          b = g.cellCenter({static_cast<int>(rng() % 60), static_cast<int>(rng() % 50)});
+          break;
+        case 1:  // horizontal or vertical
+          if (rng() % 2)
+            b.y = a.y;
+          else
+            b.x = a.x;
+          break;
+        case 2:  // almost horizontal
+          b.y = a.y + 1e-7 * (static_cast<double>(rng() % 200) - 100.0);
+          break;
+        case 3:  // short
+          b = {a.x + 0.02 * std::cos(i * 0.7), a.y + 0.02 * std::sin(i * 0.7)};
+          break;
+        default:
+          break;
+      }
+      const Vec2 d{b.x - a.x, b.y - a.y};
+      const bool sampled =
+          pieceInCSpace({a, std::atan2(d.y, d.x), 0.0, std::hypot(d.x, d.y)}, g, t);
+      const bool quick = segmentSurelyInCSpace(a, b, g, t);
+      if (quick) {
+        EXPECT_TRUE(sampled) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
+      }
+      EXPECT_EQ(segmentInCSpace(a, b, g, t), sampled);
+      quick_yes += quick ? 1 : 0;
+      sampled_yes += sampled ? 1 : 0;
+    }
+  }
+  // The quick test is not vacuous: it decides most segments that are in C-space.
+  EXPECT_GT(sampled_yes, 1000);
+  EXPECT_GT(quick_yes, sampled_yes * 3 / 4);
+}
+
 TEST(ShortenPath, OpenRoomCollapsesToOneSegment) {
   const GridGeometry g = geom(20, 10, 0.05);
   GridMask m(20, 10);
