@@ -28,7 +28,10 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   // box of their ends). Integer weights 2378 and 3362 (3362 / 2378 < sqrt 2) keep it a lower
   // bound.
   constexpr std::uint32_t kOrth = 2378, kDiag = 3362, kInf = kUnreachedDistance;
-  out.assign(n, kInf);
+  // Inside the passes "none" is kFar: above any real value (those stay below 2^30 for windows
+  // under 300,000 blocks across) and far below overflow, so a relaxation is a plain min.
+  constexpr std::uint32_t kFar = 0x40000000u;
+  out.assign(n, kFar);
   bool any = false;
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx)
@@ -36,34 +39,36 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
         out[static_cast<std::size_t>(by) * bw + bx] = 0;
         any = true;
       }
-  if (!any) return false;
-  auto relax = [](std::uint32_t& v, std::uint32_t from, std::uint32_t step) {
-    v = std::min(v, from == kInf ? kInf : from + step);
-  };
+  if (!any) {
+    std::fill(out.begin(), out.end(), kInf);
+    return false;
+  }
   for (int by = 0; by < bh; ++by) {
     std::uint32_t* row = out.data() + static_cast<std::size_t>(by) * bw;
     const std::uint32_t* up = by > 0 ? row - bw : nullptr;
     for (int bx = 0; bx < bw; ++bx) {
-      std::uint32_t& v = row[bx];
-      if (bx > 0) relax(v, row[bx - 1], kOrth);
+      std::uint32_t v = row[bx];
+      if (bx > 0) v = std::min(v, row[bx - 1] + kOrth);
       if (up != nullptr) {
-        relax(v, up[bx], kOrth);
-        if (bx > 0) relax(v, up[bx - 1], kDiag);
-        if (bx + 1 < bw) relax(v, up[bx + 1], kDiag);
+        v = std::min(v, up[bx] + kOrth);
+        if (bx > 0) v = std::min(v, up[bx - 1] + kDiag);
+        if (bx + 1 < bw) v = std::min(v, up[bx + 1] + kDiag);
       }
+      row[bx] = v;
     }
   }
   for (int by = bh - 1; by >= 0; --by) {
     std::uint32_t* row = out.data() + static_cast<std::size_t>(by) * bw;
     const std::uint32_t* down = by + 1 < bh ? row + bw : nullptr;
     for (int bx = bw - 1; bx >= 0; --bx) {
-      std::uint32_t& v = row[bx];
-      if (bx + 1 < bw) relax(v, row[bx + 1], kOrth);
+      std::uint32_t v = row[bx];
+      if (bx + 1 < bw) v = std::min(v, row[bx + 1] + kOrth);
       if (down != nullptr) {
-        relax(v, down[bx], kOrth);
-        if (bx + 1 < bw) relax(v, down[bx + 1], kDiag);
-        if (bx > 0) relax(v, down[bx - 1], kDiag);
+        v = std::min(v, down[bx] + kOrth);
+        if (bx + 1 < bw) v = std::min(v, down[bx + 1] + kDiag);
+        if (bx > 0) v = std::min(v, down[bx - 1] + kDiag);
       }
+      row[bx] = v;
     }
   }
   // Cells of blocks D apart (octile, in blocks) are at least B (D - sqrt 2) cells apart (one
@@ -74,7 +79,10 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   constexpr std::uint64_t kLoss =
       static_cast<std::uint64_t>((kSide + 1) * 1.4142135623730951 * (kStepCostPerCell - 1.0)) + 1;
   for (std::uint32_t& v : out) {
-    if (v == kInf) continue;
+    if (v >= kFar) {  // no candidate in the window reaches it (cannot happen once one exists)
+      v = kInf;
+      continue;
+    }
     const std::uint64_t scaled = std::uint64_t{v} * kSide * 2377 / kOrth;
     v = static_cast<std::uint32_t>(scaled > kLoss ? scaled - kLoss : 0);
   }
