@@ -72,25 +72,63 @@ GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double rad
   return checkMotion(map, a, b, sliver_cells);
 }
 
-GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
-                         int sliver_cells) {
-  const GridGeometry& g = map.geometry();
-  const CellState* states = map.states().data().data();
-  GuardVerdict verdict = GuardVerdict::Clear;
-  const bool obstacle = anyNewlyCovered(from, to, [&](int y, CellRun run) {
-    if (y < 0 || y >= g.height || run.lo < 0 || run.hi >= g.width) return true;
-    const CellState* row = states + static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
+namespace {
+
+// The verdict for newly covered cells fed run by run: Obstacle at the first occupied cell
+// (or one outside the grid), else Unknown once a non-sliver unknown cell was seen.
+class CoveredCellsCheck {
+ public:
+  CoveredCellsCheck(const KnowledgeMap& map, int sliver_cells)
+      : map_(map), g_(map.geometry()), states_(map.states().data().data()), sliver_(sliver_cells) {}
+  // False once an obstacle is found.
+  bool run(int y, CellRun run) {
+    if (y < 0 || y >= g_.height || run.lo < 0 || run.hi >= g_.width) return false;
+    const CellState* row =
+        states_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(g_.width);
     for (int x = run.lo; x <= run.hi; ++x) {
       const CellState s = row[x];
       if (s == CellState::Free) continue;  // the common case
-      if (s == CellState::Occupied) return true;
-      if (s == CellState::Unknown && verdict == GuardVerdict::Clear &&
-          !isSliver(map, x, y, sliver_cells))
-        verdict = GuardVerdict::Unknown;
+      if (s == CellState::Occupied) return false;
+      if (s == CellState::Unknown && verdict_ == GuardVerdict::Clear &&
+          !isSliver(map_, x, y, sliver_))
+        verdict_ = GuardVerdict::Unknown;
     }
+    return true;
+  }
+  GuardVerdict verdict() const { return verdict_; }
+
+ private:
+  const KnowledgeMap& map_;
+  const GridGeometry& g_;
+  const CellState* states_;
+  int sliver_;
+  GuardVerdict verdict_ = GuardVerdict::Clear;
+};
+
+}  // namespace
+
+GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
+                         int sliver_cells) {
+  CoveredCellsCheck check(map, sliver_cells);
+  const bool obstacle =
+      anyNewlyCovered(from, to, [&](int y, CellRun run) { return !check.run(y, run); });
+  return obstacle ? GuardVerdict::Obstacle : check.verdict();
+}
+
+void newlyCoveredRuns(const DiscCells& from, const DiscCells& to, std::vector<RowRun>& out) {
+  out.clear();
+  anyNewlyCovered(from, to, [&](int y, CellRun run) {
+    out.push_back({y, run});
     return false;
   });
-  return obstacle ? GuardVerdict::Obstacle : verdict;
+}
+
+GuardVerdict checkCovered(const KnowledgeMap& map, const std::vector<RowRun>& runs,
+                          int sliver_cells) {
+  CoveredCellsCheck check(map, sliver_cells);
+  for (const RowRun& r : runs)
+    if (!check.run(r.y, r.run)) return GuardVerdict::Obstacle;
+  return check.verdict();
 }
 
 }  // namespace exsim

@@ -70,4 +70,16 @@ GuardVerdict checkMotion(const KnowledgeMap& map, Vec2 from, Vec2 to, double rad
 GuardVerdict checkMotion(const KnowledgeMap& map, const DiscCells& from, const DiscCells& to,
                          int sliver_cells);
 
+/// A run of cells of row y.
+struct RowRun {
+  int y = 0;
+  CellRun run;
+};
+/// The cells that 'to' covers and 'from' does not (anyNewlyCovered), listed row by row: kept
+/// by the simulation while the robot is held, when the same motion is tested every tick.
+void newlyCoveredRuns(const DiscCells& from, const DiscCells& to, std::vector<RowRun>& out);
+/// checkMotion's verdict for the cells listed by newlyCoveredRuns (the same verdict).
+GuardVerdict checkCovered(const KnowledgeMap& map, const std::vector<RowRun>& runs,
+                          int sliver_cells);
+
 }  // namespace exsim

@@ -339,8 +339,23 @@ GuardVerdict Simulation::guardHolds(const Pose2& next) {
   const bool translates = next.x != pose_.x || next.y != pose_.y;
   GuardVerdict verdict = GuardVerdict::Clear;
   if (config_.guard.enabled && !strategy_->manual() && translates) {
-    verdict = checkMotion(knowledge_, bodyNow(), bodyNext(next),
-                          sliverCells(config_.guard, knowledge_.geometry().resolution));
+    const int sliver = sliverCells(config_.guard, knowledge_.geometry().resolution);
+    const DiscCells& now = bodyNow();
+    const DiscCells& to = bodyNext(next);
+    const bool same_motion = held_runs_valid_ && held_from_.x == now.center.x &&
+                             held_from_.y == now.center.y && held_to_.x == to.center.x &&
+                             held_to_.y == to.center.y;
+    if (same_motion) {
+      verdict = checkCovered(knowledge_, held_runs_, sliver);
+    } else {
+      verdict = checkMotion(knowledge_, now, to, sliver);
+      held_runs_valid_ = verdict != GuardVerdict::Clear;
+      if (held_runs_valid_) {
+        newlyCoveredRuns(now, to, held_runs_);
+        held_from_ = now.center;
+        held_to_ = to.center;
+      }
+    }
     if (released_left_m_ > 0.0) {
       released_left_m_ -= std::hypot(next.x - pose_.x, next.y - pose_.y);
       if (verdict == GuardVerdict::Unknown) verdict = GuardVerdict::Clear;

@@ -166,6 +166,12 @@ class Simulation {
   DiscCells body_now_, body_next_;
   const DiscCells& bodyNow();
   const DiscCells& bodyNext(const Pose2& next);
+  // The cells the last held motion would newly cover, from body centre held_from_ to
+  // held_to_: while held, the same motion is tested again each tick (against a map that has
+  // changed), so its cells are listed once.
+  std::vector<RowRun> held_runs_;
+  Vec2 held_from_{}, held_to_{};
+  bool held_runs_valid_ = false;
   // After a released hold the body may go this much further into unseen space.
   double released_left_m_ = 0.0;
 

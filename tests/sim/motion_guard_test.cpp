@@ -120,6 +120,13 @@ TEST(MotionGuard, MatchesABruteForceOverlapTest) {
       }
     }
     EXPECT_EQ(checkMotion(map, from, to, r, 1), expect) << trial;
+    // The listed cells (kept while the robot is held) give the same verdict.
+    DiscCells a, b;
+    discCells(g, from, r, a);
+    discCells(g, to, r, b);
+    std::vector<RowRun> runs;
+    newlyCoveredRuns(a, b, runs);
+    EXPECT_EQ(checkCovered(map, runs, 1), expect) << trial;
     held += expect != GuardVerdict::Clear;
   }
   EXPECT_GT(held, 100) << "the random maps should exercise holds";
