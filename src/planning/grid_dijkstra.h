@@ -4,6 +4,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "grid/cell.h"
@@ -77,7 +78,12 @@ inline constexpr int kDiagonalComponents[4][2] = {{0, 1}, {2, 1}, {2, 3}, {0, 3}
 /// O(1). It stops at the first popped cell that has an 8-neighbour goal cell; without goals it
 /// settles the whole reachable component. The distance field stays in 'ws'.
 template <class View>
-GridSearchOutcome gridDijkstra(const View& view, std::uint32_t start, DijkstraWorkspace& ws) {
+GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, DijkstraWorkspace& ws) {
+  // A small view is copied: its fields (map pointer, bounds, limit) then stay in registers,
+  // where the loop's stores could otherwise force reloads through the reference.
+  using Held = std::conditional_t<std::is_trivially_copyable_v<View> && sizeof(View) <= 64,
+                                  const View, const View&>;
+  Held view = view_in;
   const int w = view.width();
   const int h = view.height();
   ws.begin(w, h);
