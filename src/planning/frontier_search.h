@@ -183,6 +183,8 @@ struct BlockWindow {
 struct KnowledgeMapView {
   const KnowledgeMap* map = nullptr;
   bool cross_thin_unknown = true;
+  /// map->passageData(), read directly by the fast paths below.
+  const std::uint8_t* passage = nullptr;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
   bool traversable(std::size_t i, int /*x*/, int /*y*/) const {
@@ -219,7 +221,7 @@ struct KnowledgeMapView {
     if (!cross_thin_unknown) return false;
     // Bytes c-w-1..c-w+2, c-1..c+2 and c+w-2..c+w+1: all inside the grid for such a cell
     // (the last row's load ends at c+w+1, not c+w+2, which may lie past the grid).
-    const std::uint8_t* p = map->passageData() + c;
+    const std::uint8_t* p = passage + c;
     std::uint32_t up, mid, down;
     std::memcpy(&up, p - w - 1, 4);
     std::memcpy(&mid, p - 1, 4);
@@ -255,7 +257,7 @@ struct KnowledgeMapView {
     unsigned p[8];
     unsigned all = 0xFFu, any = 0;
     for (int k = 0; k < 8; ++k) {
-      p[k] = map->passage(static_cast<std::size_t>(c + offset[k]));
+      p[k] = passage[static_cast<std::size_t>(c + offset[k])];
       all &= p[k];
       any |= p[k];
     }
