@@ -124,17 +124,18 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   };
   std::vector<std::uint32_t>& bounds = ws.goalBounds();
   const double side = static_cast<double>(1 << shift);
-  // First bound: the previous goal distance plus the way moved since (a replan's goal is
-  // usually near the last one), else a little above the lower bound at the start (from the
-  // blocks within 5 m); each failed attempt raises it by half. A failed attempt costs a
-  // fraction of the next one, and a far goal is found with a bound of at most 1.5 times its
-  // distance.
+  // First bound: the previous goal distance less the way moved since, but at least half of
+  // it, plus 8 cells (a replan's goal is usually near the last one, and the robot went along
+  // its path; it may also have backed off or been turned away), else a little above the
+  // lower bound at the start (from the blocks within 5 m); each failed attempt raises it by
+  // half. A failed attempt costs a fraction of the next one, and a far goal is found with a
+  // bound of at most 1.5 times its distance.
   double bound_cells = 0.0;
   if (hint != nullptr) {
     const double dx = std::abs(hint->start.x - start.x);
     const double dy = std::abs(hint->start.y - start.y);
     const double moved = std::max(dx, dy) + (1.4142135623730951 - 1.0) * std::min(dx, dy);
-    bound_cells = hint->distance_cells + moved + 8.0;
+    bound_cells = std::max(hint->distance_cells - moved, 0.5 * hint->distance_cells) + 8.0;
   } else {
     constexpr int kProbeBlocks = 32;
     const BlockWindow probe = windowAround(kProbeBlocks);
