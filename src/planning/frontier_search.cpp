@@ -173,12 +173,15 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   const std::size_t n_blocks = map_bounds.stride * static_cast<std::size_t>(map.candidateBlocksY());
   if (map_bounds.all.size() != n_blocks) map_bounds.all.assign(n_blocks, kUnreachedDistance);
   std::size_t settled = 0;
-  for (int attempt = 0; attempt < 8; ++attempt, bound_cells *= 1.5) {
+  // Enough attempts for the bound to outgrow any map (1.5^24 > 16,000), so the plain search
+  // after them is a safety net only.
+  for (int attempt = 0; attempt < 24; ++attempt, bound_cells *= 1.5) {
     // A cell on a shortest path to a goal within the bound has a candidate within the bound
     // of the start (start -> cell -> goal, plus one step to the frontier cell), so the blocks
     // within the bound hold all that matters; elsewhere the window only overestimates the
     // bound where no shortest path runs, and beyond it every cell is beyond the bound anyway.
-    const BlockWindow win = windowAround(static_cast<int>(std::ceil(bound_cells / side)) + 2);
+    const BlockWindow win =
+        windowAround(static_cast<int>(std::ceil(std::min(bound_cells / side, 1e8))) + 2);
     goalDistanceLowerBounds(map, win, bounds);
     map_bounds.set(win, bounds);
     view.goal_bounds = map_bounds.all.data();
