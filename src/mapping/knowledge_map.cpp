@@ -175,15 +175,19 @@ std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
 }
 
 void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
-  // A cell becomes a frontier cell once (when a neighbour becomes free), never rejected yet.
-  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] | kPassFrontier));
+  // A cell becomes a frontier cell once (when a neighbour becomes free). Most new frontier
+  // cells are slivers beside a beam in swept space: they are rejected at once (as reject()
+  // would right after adding them), so that the candidate counts stay near the valid
+  // frontier.
+  const bool rejected = rejectedQuickly(i, x, y);
+  passage_[i] = withCrossable(
+      static_cast<std::uint8_t>(passage_[i] | kPassFrontier | (rejected ? kPassRuleFailed : 0)));
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
-  ++candidateCount(x, y);
-  ++candidate_total_;
-  // Most new frontier cells are slivers beside a beam in swept space: reject them at once,
-  // so that the candidate counts stay near the valid frontier.
-  if (rejectedQuickly(i, x, y)) reject(i, x, y);
+  if (!rejected) {
+    ++candidateCount(x, y);
+    ++candidate_total_;
+  }
 }
 
 void KnowledgeMap::reject(std::size_t i, int x, int y) const {
@@ -255,8 +259,9 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
     --candidateCount(x, y);
     --candidate_total_;
   }
-  // The rule-failed bit only means something for frontier cells.
-  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] & ~kPassRuleFailed));
+  // The rule-failed bit only means something for frontier cells: both go.
+  passage_[i] =
+      withCrossable(static_cast<std::uint8_t>(passage_[i] & ~(kPassRuleFailed | kPassFrontier)));
   // Swap with the last entry: O(1), and the vector stays dense.
   const std::uint32_t p = frontier_pos_[i];
   const std::uint32_t last = frontier_.back();
@@ -264,7 +269,6 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
   frontier_pos_[last] = p;
   frontier_.pop_back();
   frontier_pos_[i] = kNoPos;
-  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] & ~kPassFrontier));
 }
 
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
