@@ -42,6 +42,8 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   states_ = Grid<CellState>(geometry, CellState::Unknown);
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign(n, 0);
+  bit_words_per_row_ = (static_cast<std::size_t>(geometry.width) + 63) / 64;
+  near_obstacle_bits_.assign(bit_words_per_row_ * static_cast<std::size_t>(geometry.height), 0);
   passage_.assign(n, 0);
   candidate_blocks_x_ = (geometry.width + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
   candidate_blocks_y_ = (geometry.height + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
@@ -356,20 +358,30 @@ void KnowledgeMap::stampObstacle(int x, int y) {
   const bool near_last = last_stamp_.x >= 0 && std::abs(last_stamp_.x - x) <= rmax &&
                          std::abs(last_stamp_.y - y) <= rmax;
   bool blocked = false;
+  // Most cells of a disc are flagged already (walls are seen again and again): the row's flag
+  // bits give the others, in increasing x, a word of 64 cells at a time.
   auto flag = [&](std::uint8_t* row, const CellState* srow, std::uint8_t* prow, int yy, int x0,
                   int x1) {
-    for (int xx = x0; xx <= x1; ++xx) {
-      if (row[xx] != 0) continue;
-      // Only a cell with no obstacle near it yet can be traversable.
-      blocked |= srow[xx] == CellState::Free;
-      // A frontier cell with an obstacle this near fails the passable part of the rule.
-      if (pass_rule && (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
-        reject(static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
-                   static_cast<std::size_t>(xx),
-               xx, yy);
-      row[xx] = 1;
-      // An obstacle within the radius: neither traversable nor thin any more.
-      prow[xx] &= kPassFrontier | kPassRuleFailed;
+    if (x0 > x1) return;
+    std::uint64_t* bits =
+        near_obstacle_bits_.data() + static_cast<std::size_t>(yy) * bit_words_per_row_;
+    for (int wx = x0 >> 6; wx <= x1 >> 6; ++wx) {
+      const int lo = std::max(x0 - (wx << 6), 0), hi = std::min(x1 - (wx << 6), 63);
+      std::uint64_t todo = ~bits[wx] & (~std::uint64_t{0} << lo) & (~std::uint64_t{0} >> (63 - hi));
+      bits[wx] |= todo;
+      for (; todo != 0; todo &= todo - 1) {
+        const int xx = (wx << 6) + __builtin_ctzll(todo);
+        // Only a cell with no obstacle near it yet can be traversable.
+        blocked |= srow[xx] == CellState::Free;
+        // A frontier cell with an obstacle this near fails the passable part of the rule.
+        if (pass_rule && (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
+          reject(static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
+                     static_cast<std::size_t>(xx),
+                 xx, yy);
+        row[xx] = 1;
+        // An obstacle within the radius: neither traversable nor thin any more.
+        prow[xx] &= kPassFrontier | kPassRuleFailed;
+      }
     }
   };
   for (const Span& sp : disc_) {

@@ -218,6 +218,10 @@ class KnowledgeMap {
   int candidate_blocks_x_ = 0, candidate_blocks_y_ = 0;
   // Known occupied cells within the robot disc of each cell (saturating).
   std::vector<std::uint8_t> near_obstacles_;  // 1: a known obstacle within the radius
+  // The same flags, one bit per cell (rows padded to whole words), so that stampObstacle finds
+  // the few cells of a row not flagged yet without reading each.
+  std::vector<std::uint64_t> near_obstacle_bits_;
+  std::size_t bit_words_per_row_ = 0;
   // See passage(); isValidFrontier() records failures in it.
   mutable std::vector<std::uint8_t> passage_;
   // Cells that passed the exact square test, with the unknown-cell total of the blocks
