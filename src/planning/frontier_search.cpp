@@ -196,6 +196,10 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
       r.cells_settled = settled;
       return r;
     }
+    // The next attempt (a bound half as large again: about 2.25 times the cells) would settle
+    // about as many cells as the known free space holds: the plain search costs no more, and
+    // ends the ladder (a goal far away, or none reachable at all, as at the end of a run).
+    if (2.25 * static_cast<double>(r.cells_settled) >= static_cast<double>(map.freeCount())) break;
   }
   view.goal_bounds = nullptr;
   FrontierSearchResult r = closestGoal(view, robot_cell, radius_cells, res, ws);
