@@ -41,9 +41,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   const std::size_t n = geometry.size();
   states_ = Grid<CellState>(geometry, CellState::Unknown);
   frontier_pos_.assign(n, kNoPos);
-  near_obstacles_.assign(n, 0);
-  bit_words_per_row_ = (static_cast<std::size_t>(geometry.width) + 63) / 64;
-  near_obstacle_bits_.assign(bit_words_per_row_ * static_cast<std::size_t>(geometry.height), 0);
+  near_obstacles_.assign((n + 63) / 64, 0);
   passage_.assign(n, 0);
   candidate_blocks_x_ = (geometry.width + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
   candidate_blocks_y_ = (geometry.height + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
@@ -125,7 +123,7 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
-      if (states_[i] == CellState::Unknown && near_obstacles_[i] == 0)
+      if (states_[i] == CellState::Unknown && !obstacleWithinRadius(i))
         passage_[i] = withCrossable(static_cast<std::uint8_t>(
             (passage_[i] & (kPassFrontier | kPassRuleFailed)) | kPassThinCandidate));
     }
@@ -199,7 +197,7 @@ void KnowledgeMap::reject(std::size_t i, int x, int y) const {
 }
 
 bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
-  if (config_.frontier.require_passable && near_obstacles_[i] != 0) return true;
+  if (config_.frontier.require_passable && obstacleWithinRadius(i)) return true;
   if (block_ == 0) return false;
   // Every square the rule looks at lies within two blocks of the cell's block: with no full
   // block there, the cell fails (the common case: a sliver in swept space).
@@ -279,7 +277,7 @@ inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   // Free cells are never frontier cells: the frontier bits stay only until
   // fixFrontierAround removes the cell from the set, next.
   passage_[i] =
-      withCrossable(static_cast<std::uint8_t>((near_obstacles_[i] == 0 ? kPassTraversable : 0) |
+      withCrossable(static_cast<std::uint8_t>((obstacleWithinRadius(i) ? 0 : kPassTraversable) |
                                               (passage_[i] & (kPassFrontier | kPassRuleFailed))));
   if (block_ > 0) countKnownInBlock(x, y);
 }
@@ -352,33 +350,32 @@ void KnowledgeMap::stampObstacle(int x, int y) {
   const int w = geometry_.width;
   const int h = geometry_.height;
   const CellState* s = states_.data().data();
-  std::uint8_t* c = near_obstacles_.data();
   const bool pass_rule = config_.frontier.require_passable;
   const int rmax = static_cast<int>(disc_.size() / 2);
   const bool near_last = last_stamp_.x >= 0 && std::abs(last_stamp_.x - x) <= rmax &&
                          std::abs(last_stamp_.y - y) <= rmax;
   bool blocked = false;
-  // Most cells of a disc are flagged already (walls are seen again and again): the row's flag
-  // bits give the others, in increasing x, a word of 64 cells at a time.
-  auto flag = [&](std::uint8_t* row, const CellState* srow, std::uint8_t* prow, int yy, int x0,
+  // Most cells of a disc are flagged already (walls are seen again and again): the flag bits
+  // give the others, in increasing x, a word of 64 cells at a time.
+  std::uint64_t* bits = near_obstacles_.data();
+  auto flag = [&](std::size_t off, const CellState* srow, std::uint8_t* prow, int yy, int x0,
                   int x1) {
     if (x0 > x1) return;
-    std::uint64_t* bits =
-        near_obstacle_bits_.data() + static_cast<std::size_t>(yy) * bit_words_per_row_;
-    for (int wx = x0 >> 6; wx <= x1 >> 6; ++wx) {
-      const int lo = std::max(x0 - (wx << 6), 0), hi = std::min(x1 - (wx << 6), 63);
-      std::uint64_t todo = ~bits[wx] & (~std::uint64_t{0} << lo) & (~std::uint64_t{0} >> (63 - hi));
-      bits[wx] |= todo;
+    const std::size_t f0 = off + static_cast<std::size_t>(x0),
+                      f1 = off + static_cast<std::size_t>(x1);
+    for (std::size_t wi = f0 >> 6; wi <= f1 >> 6; ++wi) {
+      const std::size_t base = wi << 6;
+      const unsigned lo = f0 > base ? static_cast<unsigned>(f0 - base) : 0u;
+      const unsigned hi = f1 - base < 63 ? static_cast<unsigned>(f1 - base) : 63u;
+      std::uint64_t todo = ~bits[wi] & (~std::uint64_t{0} << lo) & (~std::uint64_t{0} >> (63 - hi));
+      bits[wi] |= todo;
       for (; todo != 0; todo &= todo - 1) {
-        const int xx = (wx << 6) + __builtin_ctzll(todo);
+        const int xx = static_cast<int>(base + static_cast<unsigned>(__builtin_ctzll(todo)) - off);
         // Only a cell with no obstacle near it yet can be traversable.
         blocked |= srow[xx] == CellState::Free;
         // A frontier cell with an obstacle this near fails the passable part of the rule.
         if (pass_rule && (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
-          reject(static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
-                     static_cast<std::size_t>(xx),
-                 xx, yy);
-        row[xx] = 1;
+          reject(off + static_cast<std::size_t>(xx), xx, yy);
         // An obstacle within the radius: neither traversable nor thin any more.
         prow[xx] &= kPassFrontier | kPassRuleFailed;
       }
@@ -390,7 +387,6 @@ void KnowledgeMap::stampObstacle(int x, int y) {
     const int x0 = std::max(0, x - sp.half);
     const int x1 = std::min(w - 1, x + sp.half);
     const std::size_t off = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w);
-    std::uint8_t* row = c + off;
     const CellState* srow = s + off;
     std::uint8_t* prow = passage_.data() + off;
     const int ly = yy - last_stamp_.y;
@@ -398,10 +394,10 @@ void KnowledgeMap::stampObstacle(int x, int y) {
       // This row of the last disc, [lx0, lx1], is flagged already.
       const int lh = disc_[static_cast<std::size_t>(ly + rmax)].half;
       const int lx0 = last_stamp_.x - lh, lx1 = last_stamp_.x + lh;
-      flag(row, srow, prow, yy, x0, std::min(x1, lx0 - 1));
-      flag(row, srow, prow, yy, std::max(x0, lx1 + 1), x1);
+      flag(off, srow, prow, yy, x0, std::min(x1, lx0 - 1));
+      flag(off, srow, prow, yy, std::max(x0, lx1 + 1), x1);
     } else {
-      flag(row, srow, prow, yy, x0, x1);
+      flag(off, srow, prow, yy, x0, x1);
     }
   }
   last_stamp_ = {x, y};
@@ -492,8 +488,9 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
   };
   // A steep beam meets a new cache line of every per-cell array at each cell, which no
   // hardware prefetcher follows: ask for the lines of the cell kAhead major steps on (its
-  // minor coordinate rounded) in the four arrays a newly known cell reads. Integer addresses,
-  // so a prefetch past an array's end is harmless.
+  // minor coordinate rounded) in the three byte arrays a newly known cell reads (the obstacle
+  // flags are bits, which stay in cache). Integer addresses, so a prefetch past an array's end
+  // is harmless.
   constexpr int kAhead = 24;
   const int adx = std::abs(b.x - a.x), ady = std::abs(b.y - a.y);
   const std::ptrdiff_t ahead = [&] {
@@ -511,7 +508,6 @@ BeamResult KnowledgeMap::scanBeam(const TruthMap& truth, Vec2 origin, double ang
   const WalkResult r = walkGridLine(g, a, b, [&](std::size_t i, int x, int y, int step) {
     pf(s, i);
     pf(t, i);
-    pf(near_obstacles_.data(), i);
     pf(passage_.data(), i);
     // Known cells were read from this same (static) truth, so they answer without reading it:
     // the steady state costs one byte load per cell.
@@ -622,7 +618,7 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   if (passage_[index] & kPassRuleFailed) return false;
   // Both parts only turn false as cells become known, so a failure is final and cached (in
   // the passage byte, where the search reads it too).
-  bool ok = !(config_.frontier.require_passable && near_obstacles_[index] != 0);
+  bool ok = !(config_.frontier.require_passable && obstacleWithinRadius(index));
   if (ok && block_ > 0) {
     const SquarePass& memo = square_pass_[index % kSquarePassSlots];
     if (config_.frontier.exact_unknown_square && memo.index == index &&

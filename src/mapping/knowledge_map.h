@@ -85,7 +85,7 @@ class KnowledgeMap {
   const std::vector<std::uint32_t>& frontierCells() const { return frontier_; }
   /// Known free and no known occupied cell within robot_radius_m (centre distance).
   bool isTraversable(std::size_t index) const {
-    return states_[index] == CellState::Free && near_obstacles_[index] == 0;
+    return states_[index] == CellState::Free && !obstacleWithinRadius(index);
   }
   /// The planner's view of a cell, kept up to date with every change (one byte per cell, so
   /// the closest-frontier search reads one byte per neighbour): kPassTraversable for
@@ -115,7 +115,9 @@ class KnowledgeMap {
   /// passage() computed from scratch (for tests and validation builds).
   std::uint8_t recomputePassage(std::size_t index) const;
   /// True if a known occupied cell lies within the robot radius of 'index'.
-  bool obstacleWithinRadius(std::size_t index) const { return near_obstacles_[index] != 0; }
+  bool obstacleWithinRadius(std::size_t index) const {
+    return (near_obstacles_[index >> 6] >> (index & 63)) & 1u;
+  }
   /// Robot disc in cells: cell (x+dx, y+dy) is within the radius iff dx*dx + dy*dy <= this,
   /// where this = floor((robot_radius_m / resolution)^2 + 1e-9).
   int radiusSquaredCells() const { return radius2_cells_; }
@@ -216,12 +218,9 @@ class KnowledgeMap {
   mutable std::vector<std::uint16_t> candidate_count_;
   mutable std::size_t candidate_total_ = 0;
   int candidate_blocks_x_ = 0, candidate_blocks_y_ = 0;
-  // Known occupied cells within the robot disc of each cell (saturating).
-  std::vector<std::uint8_t> near_obstacles_;  // 1: a known obstacle within the radius
-  // The same flags, one bit per cell (rows padded to whole words), so that stampObstacle finds
-  // the few cells of a row not flagged yet without reading each.
-  std::vector<std::uint64_t> near_obstacle_bits_;
-  std::size_t bit_words_per_row_ = 0;
+  // Bit i: a known obstacle within the radius of cell i. Bits, so that stampObstacle finds
+  // the few cells of a row not flagged yet 64 at a time, and the flags stay in cache.
+  std::vector<std::uint64_t> near_obstacles_;
   // See passage(); isValidFrontier() records failures in it.
   mutable std::vector<std::uint8_t> passage_;
   // Cells that passed the exact square test, with the unknown-cell total of the blocks
