@@ -98,7 +98,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
                                                              : 2.0 * map.config().robot_radius_m;
   const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
-  KnowledgeMapView view{&map, config.cross_thin_unknown, map.passageData()};
+  KnowledgeMapView view(map, config.cross_thin_unknown);
   const GridGeometry& g = map.geometry();
   // No candidate anywhere: the plain search (it finds no goal; its field shows the component).
   if (!config.bounded_search || !g.contains(robot_cell) || map.candidateTotal() == 0)

@@ -181,10 +181,12 @@ struct BlockWindow {
 
 /// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
-  const KnowledgeMap* map = nullptr;
-  bool cross_thin_unknown = true;
+  KnowledgeMapView(const KnowledgeMap& m, bool cross)
+      : map(&m), cross_thin_unknown(cross), passage(m.passageData()) {}
+  const KnowledgeMap* map;
+  bool cross_thin_unknown;
   /// map->passageData(), read directly by the fast paths below.
-  const std::uint8_t* passage = nullptr;
+  const std::uint8_t* passage;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
   bool traversable(std::size_t i, int /*x*/, int /*y*/) const {

@@ -80,12 +80,12 @@ class CoveredCellsCheck {
  public:
   CoveredCellsCheck(const KnowledgeMap& map, int sliver_cells)
       : map_(map), g_(map.geometry()), states_(map.states().data().data()), sliver_(sliver_cells) {}
-  // False once an obstacle is found.
-  bool run(int y, CellRun run) {
-    if (y < 0 || y >= g_.height || run.lo < 0 || run.hi >= g_.width) return false;
+  // Checks the cells of row y in 'cells'; false once an obstacle is found.
+  bool run(int y, CellRun cells) {
+    if (y < 0 || y >= g_.height || cells.lo < 0 || cells.hi >= g_.width) return false;
     const CellState* row =
         states_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(g_.width);
-    for (int x = run.lo; x <= run.hi; ++x) {
+    for (int x = cells.lo; x <= cells.hi; ++x) {
       const CellState s = row[x];
       if (s == CellState::Free) continue;  // the common case
       if (s == CellState::Occupied) return false;
