@@ -55,7 +55,7 @@ void addRunCommands(CLI::App& app) {
     }
     RecordOptions record;
     record.trajectory = !args->out.empty() || !args->snapshot.empty();
-    Simulation sim(world, config, defaultStrategyRegistry().create(args->strategy), pose, record);
+    Simulation sim(world, config, makeStrategy(args->strategy, config), pose, record);
     while (sim.step()) {
     }
     RunResult result = sim.result();

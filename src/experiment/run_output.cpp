@@ -74,6 +74,9 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["max_wheel_speed_mps"] = m.max_wheel_speed_mps;
   j["beams"] = m.beams;
   j["planning_cells_settled"] = m.planning_cells_settled;
+  j["goals_abandoned"] = m.goals_abandoned;
+  j["return_path_m"] = m.return_path_m;
+  j["return_time_s"] = m.return_time_s;
   j["planning_wall_s"] = m.planning_wall_s;
   j["wall_s"] = m.wall_s;
   j["real_time_factor"] = m.wall_s > 0 ? m.exploration_time_s / m.wall_s : 0.0;

@@ -91,7 +91,8 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
 
 FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                      DijkstraWorkspace& ws, const FrontierSearchConfig& config,
-                                     const FrontierSearchHint* hint) {
+                                     const FrontierSearchHint* hint,
+                                     const std::uint8_t* allowed_goals) {
   const double res = map.geometry().resolution;
   // Twice the robot radius: the robot pushed against a newly seen obstacle is at most one
   // radius from the C-space border, so this finds a start whenever one sensibly exists.
@@ -99,6 +100,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                                              : 2.0 * map.config().robot_radius_m;
   const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
   KnowledgeMapView view(map, config.cross_thin_unknown);
+  view.allowed = allowed_goals;
   const GridGeometry& g = map.geometry();
   // No candidate anywhere: the plain search (it finds no goal; its field shows the component).
   if (!config.bounded_search || !g.contains(robot_cell) || map.candidateTotal() == 0)
@@ -247,6 +249,60 @@ void describeParameters(FrontierSearchConfig& config, ParameterList& out) {
                  "Plan across thin unknown cells (slivers between beams) with no known obstacle "
                  "within the robot "
                  "radius"});
+}
+
+}  // namespace exsim
+
+namespace exsim {
+
+namespace {
+
+// The planner's C-space with one goal: the target cell (plus its 8-neighbourhood, which
+// gridDijkstra's "a popped cell next to a goal" gives).
+struct CellGoalView {
+  const KnowledgeMap* map;
+  bool cross_thin_unknown;
+  std::uint32_t target;
+  int width() const { return map->geometry().width; }
+  int height() const { return map->geometry().height; }
+  bool traversable(std::size_t i, int /*x*/, int /*y*/) const {
+    return i != target && plannerTraversable(*map, i, cross_thin_unknown);
+  }
+  bool goal(std::size_t i) const { return i == target; }
+  Cell nearestTraversable(Cell from, int max_radius_cells) const {
+    return map->nearestTraversable(from, max_radius_cells);
+  }
+};
+
+}  // namespace
+
+FrontierSearchResult pathToCell(const KnowledgeMap& map, Cell robot_cell, Cell target,
+                                DijkstraWorkspace& ws, const FrontierSearchConfig& config) {
+  const GridGeometry& g = map.geometry();
+  const double res = g.resolution;
+  const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
+                                                             : 2.0 * map.config().robot_radius_m;
+  const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
+  if (!g.contains(target)) {
+    FrontierSearchResult r;
+    r.robot_cell = r.start = robot_cell;
+    return r;
+  }
+  const CellGoalView view{&map, config.cross_thin_unknown,
+                          static_cast<std::uint32_t>(g.index(target))};
+  FrontierSearchResult r = closestGoal(view, robot_cell, radius_cells, res, ws);
+  // The target itself is not entered (a goal is never traversable in a view); if the robot
+  // may stand on it, the path ends there.
+  if (r.found && plannerTraversable(map, g.index(target), config.cross_thin_unknown) &&
+      !(r.goal == target)) {
+    const double step = (std::abs(r.goal.x - target.x) + std::abs(r.goal.y - target.y)) == 2
+                            ? 1.4142135623730951
+                            : 1.0;
+    r.path.push_back(target);
+    r.goal = target;
+    r.distance_m += step * res;
+  }
+  return r;
 }
 
 }  // namespace exsim

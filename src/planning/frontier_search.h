@@ -200,6 +200,9 @@ struct KnowledgeMapView {
   const std::uint32_t* goal_bounds = nullptr;
   std::size_t bounds_stride = 0;
   std::uint64_t limit = 0;
+  /// Optional, one byte per cell: a valid frontier cell is a goal only where this is nonzero
+  /// (an exploration area, blacklisted goals). Null: every valid frontier cell is a goal.
+  const std::uint8_t* allowed = nullptr;
   bool beyondBound(int x, int y, std::uint64_t d) const {
     if (goal_bounds == nullptr) return false;
     const std::size_t b =
@@ -211,7 +214,7 @@ struct KnowledgeMapView {
     const std::uint8_t p = map->passage(i);
     return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
                KnowledgeMap::kPassFrontier &&
-           map->isValidFrontier(i);
+           (allowed == nullptr || allowed[i] != 0) && map->isValidFrontier(i);
   }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);
@@ -287,7 +290,8 @@ struct KnowledgeMapView {
       ask &= ask - 1;
       const auto n = static_cast<std::size_t>(c + offset[k]);
       if (map->isValidFrontier(n)) {
-        g |= 1u << k;
+        // A valid frontier cell is never crossed; outside the allowed cells it is no goal.
+        if (allowed == nullptr || allowed[n] != 0) g |= 1u << k;
       } else if (cross_thin_unknown && (map->passage(n) & KnowledgeMap::kPassKindMask) ==
                                            KnowledgeMap::kPassThinCandidate) {
         t |= 1u << k;  // a thin candidate that is no valid frontier: thin unknown
@@ -301,9 +305,18 @@ struct KnowledgeMapView {
 /// BFFPQ: the closest valid frontier from the robot at 'robot_cell' over the map's C-space.
 /// With config.bounded_search, the first attempt's bound comes from 'hint' (the previous
 /// search, if given) or from the lower bound at the start; cells_settled counts all attempts.
+/// 'allowed_goals' (one byte per cell, may be null) restricts the goals as
+/// KnowledgeMapView::allowed does.
 FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                      DijkstraWorkspace& ws, const FrontierSearchConfig& config = {},
-                                     const FrontierSearchHint* hint = nullptr);
+                                     const FrontierSearchHint* hint = nullptr,
+                                     const std::uint8_t* allowed_goals = nullptr);
+
+/// The shortest path over the map's C-space from the robot to 'target' or one of its
+/// 8-neighbours (the first such cell the Dijkstra pops), as a FrontierSearchResult: goal =
+/// that cell, frontier = 'target'. NoReachableFrontier if none is reachable.
+FrontierSearchResult pathToCell(const KnowledgeMap& map, Cell robot_cell, Cell target,
+                                DijkstraWorkspace& ws, const FrontierSearchConfig& config = {});
 
 /// Fills 'out' (row-major over 'window', which must lie in the map's candidate blocks) with a
 /// lower bound of the scaled distance (kStepCostPerCell per cell) from any cell of each block

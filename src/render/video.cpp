@@ -216,7 +216,7 @@ VideoResult renderRunVideo(const std::string& run_dir, const std::string& out_pa
   const RunResult recorded = readRunResult(run_dir, true);
   if (!defaultStrategyRegistry().contains(rs.strategy))
     throw InputError(run_dir + "/run.json: unknown strategy '" + rs.strategy + "'");
-  auto strategy = defaultStrategyRegistry().create(rs.strategy);
+  auto strategy = makeStrategy(rs.strategy, rs.config);
   if (strategy->manual()) {
     throw InputError(run_dir + "/run.json: strategy '" + rs.strategy +
                      "' is driven by hand and cannot be replayed");

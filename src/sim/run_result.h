@@ -22,7 +22,7 @@ enum class RobotMode { Stopped, Driving, Turning };
 const char* robotModeName(RobotMode mode);
 
 /// Replan reasons, indexed by ReplanReason.
-inline constexpr int kReplanReasonCount = 7;
+inline constexpr int kReplanReasonCount = 8;
 
 /// The numbers a run reports (SPEC 8).
 struct RunMetrics {
@@ -65,6 +65,12 @@ struct RunMetrics {
   double wall_s = 0.0;
   /// Beams fired.
   std::int64_t beams = 0;
+  /// Goals given up (SPEC 7: blacklisted for a while; events.csv says why).
+  int goals_abandoned = 0;
+  /// With exploration.return_home: the way back to the start after the last goal, apart
+  /// from path_length_m and exploration_time_s (the time to completion). [Units: m, s]
+  double return_path_m = 0.0;
+  double return_time_s = 0.0;
 };
 
 /// One row of trajectory.csv.

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,6 +18,63 @@ MappingConfig SimConfig::mapping() const {
   return m;
 }
 
+std::vector<Vec2> parseArea(const std::string& text, const std::string& where) {
+  std::vector<Vec2> poly;
+  if (text.empty()) return poly;
+  auto fail = [&]() -> std::vector<Vec2> {
+    throw InputError((where.empty() ? std::string() : where + ": ") + "exploration.area: '" + text +
+                     "': expected a box x0,y0,x1,y1 (x0 < x1, y0 < y1) or a polygon "
+                     "x1,y1;x2,y2;x3,y3;... of at least 3 points, in metres");
+  };
+  auto numbers = [&](const std::string& part) {
+    std::vector<double> out;
+    std::stringstream ss(part);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(item, &used);
+      } catch (const std::exception&) {
+        fail();
+      }
+      while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+      if (used != item.size() || !std::isfinite(v)) fail();
+      out.push_back(v);
+    }
+    return out;
+  };
+  if (text.find(';') == std::string::npos) {
+    const std::vector<double> b = numbers(text);
+    if (b.size() != 4 || !(b[0] < b[2]) || !(b[1] < b[3])) return fail();
+    return {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
+  }
+  std::stringstream ss(text);
+  std::string point;
+  while (std::getline(ss, point, ';')) {
+    const std::vector<double> xy = numbers(point);
+    if (xy.size() != 2) return fail();
+    poly.push_back({xy[0], xy[1]});
+  }
+  if (poly.size() < 3) return fail();
+  return poly;
+}
+
+std::vector<Vec2> ExplorationConfig::areaPolygon() const {
+  return parseArea(area, "");
+}
+
+StrategyParams SimConfig::strategyParams(const std::string& id) const {
+  const auto it = strategies.find(id);
+  if (it != strategies.end()) return it->second;
+  return defaultStrategyRegistry().defaultParams(id);
+}
+
+std::unique_ptr<Strategy> makeStrategy(const std::string& id, const SimConfig& config) {
+  const StrategyParams p = config.strategyParams(id);
+  return defaultStrategyRegistry().create(id, &p);
+}
+
 void SimConfig::validate() const {
   robot.validate();
   controller.validate();
@@ -26,6 +84,7 @@ void SimConfig::validate() const {
   if (map.unknown_as != "occupied" && map.unknown_as != "free") {
     throw InputError("map.unknown_as: expected occupied or free, got '" + map.unknown_as + "'");
   }
+  (void)exploration.areaPolygon();  // throws naming the key
 }
 
 ParameterList describeParameters(SimConfig& c) {
@@ -57,6 +116,37 @@ ParameterList describeParameters(SimConfig& c) {
                  0,
                  0,
                  {"occupied", "free"}});
+  ExplorationConfig& e = c.exploration;
+  out.push_back({"exploration.area", &e.area,
+                 "Exploration area: '' (all), box x0,y0,x1,y1 or polygon x,y;x,y;... [m]"});
+  out.push_back({"exploration.return_home", &e.return_home,
+                 "After the last goal, drive back to the start (timed apart)"});
+  out.push_back({"exploration.max_goal_failures", &e.max_goal_failures,
+                 "Failed attempts in a row after which a goal is abandoned", 1, 1000});
+  out.push_back({"exploration.goal_no_progress_s", &e.goal_no_progress_s,
+                 "A goal the robot has not come closer to for this long is abandoned [s]", 1e-3,
+                 1e7});
+  out.push_back({"exploration.blacklist_s", &e.blacklist_s,
+                 "An abandoned goal is barred this long, or until the map near it changes [s]",
+                 1e-3, 1e7});
+  out.push_back({"exploration.blacklist_radius_m", &e.blacklist_radius_m,
+                 "Radius barred around an abandoned goal, 0 = the robot's diameter [m]", 0.0, 1e3});
+  // strategy.<id>.<key> for every registered strategy that is not driven by hand.
+  const StrategyRegistry& registry = defaultStrategyRegistry();
+  for (const std::string& id : registry.ids()) {
+    const StrategyInfo& info = registry.info(id);
+    if (info.manual) continue;
+    auto it = c.strategies.find(id);
+    if (it == c.strategies.end()) it = c.strategies.emplace(id, registry.defaultParams(id)).first;
+    StrategyParams& p = it->second;
+    const std::string k = "strategy." + id + ".";
+    out.push_back({k + "stop_at_goal", &p.timing.stop_at_goal,
+                   "On reaching the goal: stop and scan (false: replan at once)"});
+    out.push_back({k + "replan_when_goal_explored", &p.timing.replan_when_goal_explored,
+                   "Replan when the goal's frontier is explored en route (false: keep going)"});
+    for (const StrategyParamSpec& spec : info.params)
+      out.push_back({k + spec.key, &p.values[spec.key], spec.doc, spec.min, spec.max});
+  }
   return out;
 }
 
@@ -66,6 +156,7 @@ void applySetting(SimConfig& config, const std::string& key, const std::string& 
     config.scanner = scannerPreset(value);
     return;
   }
+  if (key == "exploration.area") (void)parseArea(value, where);
   const ParameterList params = describeParameters(config);
   setParameter(params, key, value, where);
 }
@@ -83,6 +174,31 @@ void applySettings(SimConfig& config, const std::vector<std::string>& key_values
 
 namespace {
 
+// exploration.area given as a YAML list: [x0, y0, x1, y1] or [[x, y], [x, y], ...].
+std::string areaText(const YAML::Node& seq, const std::string& where) {
+  const std::string at = where + ":" + std::to_string(seq.Mark().line + 1);
+  std::string text;
+  bool points = seq.size() > 0 && seq[0].IsSequence();
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const YAML::Node& item = seq[i];
+    if (points) {
+      if (!item.IsSequence() || item.size() != 2 || !item[0].IsScalar() || !item[1].IsScalar())
+        throw InputError(at + ": exploration.area: expected [x, y] points");
+      if (i > 0) text += ';';
+      text += item[0].as<std::string>();
+      text += ',';
+      text += item[1].as<std::string>();
+    } else {
+      if (!item.IsScalar())
+        throw InputError(at + ": exploration.area: expected [x0, y0, x1, y1] or [[x, y], ...]");
+      if (i > 0) text += ',';
+      text += item.as<std::string>();
+    }
+  }
+  (void)parseArea(text, at);
+  return text;
+}
+
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& where,
              std::vector<std::pair<std::string, YAML::Node>>& out) {
   if (!node.IsMap()) {
@@ -92,7 +208,10 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
   }
   for (const auto& kv : node) {
     const std::string key = (prefix.empty() ? "" : prefix + ".") + kv.first.as<std::string>();
-    if (kv.second.IsMap()) {
+    if (key == "exploration.area" && kv.second.IsSequence()) {
+      out.emplace_back(key, YAML::Node(areaText(kv.second, where)));
+      // keep the mark for messages
+    } else if (kv.second.IsMap()) {
       flatten(kv.second, key, where, out);
     } else if (kv.second.IsScalar()) {
       out.emplace_back(key, kv.second);
@@ -151,7 +270,7 @@ std::vector<std::pair<std::string, std::string>> configEntries(const SimConfig& 
   return out;
 }
 
-std::string configToYaml(const SimConfig& config) {
+std::string configToYaml(const SimConfig& config, const std::vector<std::string>& strategy_ids) {
   SimConfig copy = config;
   const ParameterList params = describeParameters(copy);
   std::map<std::string, std::string> docs;
@@ -159,7 +278,15 @@ std::string configToYaml(const SimConfig& config) {
   // Group keys by their top-level section, sections in order of first appearance.
   std::vector<std::string> sections;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> by_section;
+  auto listed = [&](const std::string& key) {
+    if (strategy_ids.empty() || key.rfind("strategy.", 0) != 0) return true;
+    for (const auto& id : strategy_ids) {
+      if (key.rfind("strategy." + id + ".", 0) == 0) return true;
+    }
+    return false;
+  };
   for (const auto& [key, value] : configEntries(config)) {
+    if (!listed(key)) continue;
     const std::string top = key.substr(0, key.find('.'));
     if (!by_section.count(top)) sections.push_back(top);
     by_section[top].emplace_back(key, value);

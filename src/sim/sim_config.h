@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "robot/robot_config.h"
 #include "sensor/scanner.h"
 #include "sim/motion_guard.h"
+#include "strategy/strategy.h"
 
 namespace exsim {
 
@@ -37,6 +39,37 @@ struct MapOptions {
   std::string unknown_as = "occupied";
 };
 
+/// Where to explore, what to do at the end, and when to give a goal up (SPEC 7).
+struct ExplorationConfig {
+  /// The exploration area: "" (everywhere), a box "x0,y0,x1,y1" or a polygon
+  /// "x1,y1;x2,y2;x3,y3;..." in world metres. Frontiers outside are never goals, the run is
+  /// complete when none inside is left, and coverage counts the area's cells only. In YAML
+  /// also a list: [x0, y0, x1, y1] or [[x1, y1], [x2, y2], ...].
+  std::string area;
+  /// After the last goal, plan back to the start and stop there (timed apart).
+  bool return_home = false;
+  /// A goal is abandoned after this many failures to reach it in a row (a contact, the
+  /// follower giving up) without coming closer in between; a goal no plan reaches is
+  /// abandoned at once. [Limit: >= 1]
+  int max_goal_failures = 4;
+  /// A goal is abandoned when the robot has not come closer to it for this long (e.g. held
+  /// by the motion guard or circling). [Limit: > 0] [Units: s]
+  double goal_no_progress_s = 60.0;
+  /// An abandoned goal's surroundings stay barred for this long, or until the knowledge
+  /// near it changes. [Limit: > 0] [Units: s]
+  double blacklist_s = 120.0;
+  /// Radius of the barred disc around an abandoned goal; 0 = the robot's diameter.
+  /// [Limit: >= 0] [Units: m]
+  double blacklist_radius_m = 0.0;
+
+  /// The area's polygon (a box as 4 corners); empty = no area. Throws InputError.
+  std::vector<Vec2> areaPolygon() const;
+};
+
+/// Parses an exploration area ("" / "x0,y0,x1,y1" / "x1,y1;x2,y2;..."), throwing InputError
+/// with 'where' and the expected forms.
+std::vector<Vec2> parseArea(const std::string& text, const std::string& where);
+
 /// Everything a run is configured by. Defaults alone give a working run (the paper's setup).
 struct SimConfig {
   RobotConfig robot;
@@ -51,6 +84,14 @@ struct SimConfig {
   MotionGuardConfig guard;
   RunLimits limits;
   MapOptions map;
+  ExplorationConfig exploration;
+  /// strategy.<id>.<key>: each registered strategy's settings, filled with its defaults
+  /// when first described (see describeParameters).
+  std::map<std::string, StrategyParams> strategies;
+
+  /// The settings of strategy 'id' (its registry defaults unless set). Throws InputError for
+  /// an unknown id.
+  StrategyParams strategyParams(const std::string& id) const;
 
   /// The knowledge-map settings that follow from this config.
   MappingConfig mapping() const;
@@ -79,6 +120,11 @@ void loadConfigYaml(SimConfig& config, const std::string& yaml_text, const std::
 /// The effective configuration as flattened key/value pairs, in a stable order.
 std::vector<std::pair<std::string, std::string>> configEntries(const SimConfig& config);
 /// The effective configuration as YAML, readable by loadConfigFile (comments give the docs).
-std::string configToYaml(const SimConfig& config);
+/// strategy.* keys are listed for 'strategy_ids' only (all registered ones if empty).
+std::string configToYaml(const SimConfig& config,
+                         const std::vector<std::string>& strategy_ids = {});
+
+/// A new instance of strategy 'id' from the process's registry with the settings in 'config'.
+std::unique_ptr<Strategy> makeStrategy(const std::string& id, const SimConfig& config);
 
 }  // namespace exsim

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <utility>
 
 #include "grid/error.h"
@@ -12,6 +13,7 @@
 #include "robot/contact.h"
 #include "robot/diff_drive.h"
 #include "robot/path_follower.h"
+#include "sim/goal_context.h"
 #include "sim/motion_guard.h"
 
 namespace exsim {
@@ -50,6 +52,32 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
+}
+
+// 1 for the cells whose centre lies inside the polygon (even-odd rule), row by row.
+std::vector<std::uint8_t> polygonMask(const GridGeometry& g, const std::vector<Vec2>& poly) {
+  std::vector<std::uint8_t> mask(g.size(), 0);
+  std::vector<double> xs;
+  for (int y = 0; y < g.height; ++y) {
+    const double py = g.origin_y + (y + 0.5) * g.resolution;
+    xs.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()];
+      if ((a.y <= py) == (b.y <= py)) continue;
+      xs.push_back(a.x + (py - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      // Cells whose centre x lies in [xs[k], xs[k+1]).
+      const int x0 =
+          std::max(0, static_cast<int>(std::ceil((xs[k] - g.origin_x) / g.resolution - 0.5)));
+      const int x1 =
+          std::min(g.width - 1,
+                   static_cast<int>(std::ceil((xs[k + 1] - g.origin_x) / g.resolution - 0.5)) - 1);
+      for (int x = x0; x <= x1; ++x) mask[g.index({x, y})] = 1;
+    }
+  }
+  return mask;
 }
 
 std::string fmt(const char* f, double a, double b = 0.0) {
@@ -96,6 +124,31 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
   in_start_component_.resize(world_->component.size());
   for (std::size_t i = 0; i < in_start_component_.size(); ++i)
     in_start_component_[i] = world_->component[i] == start_component_ ? 1 : 0;
+  // The exploration area: goals only inside, coverage counted inside.
+  if (const std::vector<Vec2> area = config_.exploration.areaPolygon(); !area.empty()) {
+    in_area_ = polygonMask(g, area);
+    start_component_size_ = 0;
+    for (std::size_t i = 0; i < in_start_component_.size(); ++i) {
+      in_start_component_[i] &= in_area_[i];
+      start_component_size_ += in_start_component_[i];
+    }
+    goal_allowed_ = in_area_;
+  }
+  // The run's random generator (random selectors, sampled candidates): from the strategy's
+  // seed parameter, if it has one, and the start pose, so that each start draws anew.
+  {
+    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
+    if (const auto it = config_.strategies.find(strategy_->id()); it != config_.strategies.end()) {
+      if (const auto v = it->second.values.find("seed"); v != it->second.values.end())
+        seed ^= static_cast<std::uint64_t>(v->second);
+    }
+    for (const double d : {start.x, start.y, start.theta}) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      seed = (seed ^ bits) * 0x100000001B3ull;
+    }
+    rng_.seed(seed);
+  }
   const int side = knowledge_.blockSideCells();
   if (side > 0) {
     const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
@@ -145,6 +198,16 @@ void Simulation::finishManual() {
 void Simulation::end(RunStatus status) {
   status_ = status;
   metrics_.exploration_time_s = time_s_;
+  if (returning_) {
+    // The exploration was complete; the way home is reported apart (even if cut short).
+    if (status != RunStatus::Complete)
+      events_.push_back({time_s_, "return_incomplete", runStatusName(status)});
+    status_ = status = RunStatus::Complete;
+    metrics_.return_time_s = time_s_ - completed_time_s_;
+    metrics_.return_path_m = metrics_.path_length_m - completed_path_m_;
+    metrics_.exploration_time_s = completed_time_s_;
+    metrics_.path_length_m = completed_path_m_;
+  }
   metrics_.coverage = coverage();
   metrics_.swept_coverage = sweptCoverage();
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
@@ -181,69 +244,174 @@ void Simulation::recordTimeline() {
   timeline_.push_back(s);
 }
 
+Cell Simulation::planStart() const {
+  const GridGeometry& g = knowledge_.geometry();
+  const Cell robot = g.toCell(pose_.x, pose_.y);
+  if (!g.contains(robot)) return {-1, -1};
+  if (plannerTraversable(knowledge_, g.index(robot), config_.search.cross_thin_unknown))
+    return robot;
+  const double radius_m = config_.search.start_search_radius_m > 0.0
+                              ? config_.search.start_search_radius_m
+                              : 2.0 * knowledge_.config().robot_radius_m;
+  return knowledge_.nearestTraversable(robot, static_cast<int>(std::ceil(radius_m / g.resolution)));
+}
+
+void Simulation::adopt(const FrontierSearchResult& r, Cell frontier, ReplanReason reason) {
+  const GridGeometry& g = knowledge_.geometry();
+  has_goal_ = true;
+  goal_ = r.goal;
+  goal_frontier_ = frontier;
+  grid_path_ = r.path;
+  path_ = smoothPath(r.path, knowledge_, config_.search.cross_thin_unknown, config_.smoothing).path;
+  if (path_.empty()) {
+    // A one-cell path: the robot is at its goal already; aim at the goal cell's centre.
+    const Vec2 c = g.cellCenter(r.goal);
+    path_.lineTo({pose_.x, pose_.y}, c);
+  }
+  follower_.setPath(path_, pose_);
+  if (turn_first_) follower_.turnToPath(pose_);
+  turn_first_ = false;
+  checked_blocked_version_ = knowledge_.blockedVersion();
+  path_cells_.clear();
+  for (double s = 0.0; s <= path_.length(); s += g.resolution) {
+    const Vec2 p = path_.sample(s).position;
+    const Cell c = g.toCell(p.x, p.y);
+    const auto i = g.contains(c) ? static_cast<std::uint32_t>(g.index(c)) : 0xFFFFFFFFu;
+    if (path_cells_.empty() || path_cells_.back().index != i) path_cells_.push_back({i, s});
+  }
+  events_.push_back({time_s_, "replan",
+                     std::string(returning_ ? "home " : "") + replanReasonName(reason) +
+                         fmt(" goal=%.3f,%.3f", g.cellCenter(r.goal).x, g.cellCenter(r.goal).y)});
+}
+
 void Simulation::plan(ReplanReason reason) {
   const auto t0 = Clock::now();
   ++metrics_.replans;
   ++metrics_.replans_by_reason[static_cast<std::size_t>(reason)];
   const GridGeometry& g = knowledge_.geometry();
-  if (knowledge_.anyValidFrontier(&valid_frontier_hint_)) {
-    // The previous goal distance bounds the first attempt of the search.
-    const bool had_goal = last_plan_.found;
-    const FrontierSearchHint hint{last_plan_.start, last_plan_.distance_m / g.resolution};
-    last_plan_ = closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search,
-                                 had_goal ? &hint : nullptr);
-  } else {
-    // No valid frontier anywhere: the search would settle the whole component (the largest
-    // searches of a run, at its end) only to find none. Same outcome, without the search.
-    last_plan_ = FrontierSearchResult{};
-    last_plan_.status = FrontierSearchStatus::NoReachableFrontier;
-    last_plan_.robot_cell = last_plan_.start = g.toCell(pose_.x, pose_.y);
-    search_.begin(g.width, g.height);  // no stale field for the viewer
+  const Cell robot_cell = g.toCell(pose_.x, pose_.y);
+  // A failure of the goal being attempted: after too many in a row, without getting closer
+  // in between, it is given up.
+  // A blocked path is not counted: it is how new obstacles are learnt (a path blocked again
+  // and again without getting closer is caught by the no-progress time instead).
+  if (attempt_active_ &&
+      (reason == ReplanReason::Contact || reason == ReplanReason::FollowFailed)) {
+    if (attempt_best_m_ < attempt_best_at_failure_m_ - config_.robot.radius_m)
+      attempt_failures_ = 0;  // it got closer since the last failure: a fresh try
+    attempt_best_at_failure_m_ = attempt_best_m_;
+    if (++attempt_failures_ >= config_.exploration.max_goal_failures)
+      abandon(attempt_target_, std::string(replanReasonName(reason)) + " " +
+                                   std::to_string(attempt_failures_) + " times");
   }
-  const FrontierSearchResult& r = last_plan_;
-  metrics_.planning_cells_settled += static_cast<std::int64_t>(r.cells_settled);
+  refreshBlacklist();
+  const std::uint8_t* allowed = goal_allowed_.empty() ? nullptr : goal_allowed_.data();
   has_goal_ = false;
   path_ = ReferencePath();
   grid_path_.clear();
-  if (r.found) {
-    has_goal_ = true;
-    goal_ = r.goal;
-    goal_frontier_ = r.frontier;
-    grid_path_ = r.path;
-    path_ =
-        smoothPath(r.path, knowledge_, config_.search.cross_thin_unknown, config_.smoothing).path;
-    if (path_.empty()) {
-      // A one-cell path: the robot is at its goal already; aim at the goal cell's centre.
-      const Vec2 c = g.cellCenter(r.goal);
-      path_.lineTo({pose_.x, pose_.y}, c);
+
+  // No valid frontier that may be a goal anywhere: nothing is left to explore, whatever the
+  // selector (and no search would find one: it would settle the whole component, the
+  // largest searches of a run, at its end, only to find none).
+  const bool any =
+      allowed == nullptr
+          ? knowledge_.anyValidFrontier(&valid_frontier_hint_)
+          : !allowedFrontierRegions(knowledge_, {pose_.x, pose_.y}, &goal_allowed_).empty();
+  // The closest-frontier search, as the paper's selector (and any other) asks for it.
+  FrontierSearchResult closest;
+  auto runClosest = [&]() -> const FrontierSearchResult& {
+    // The previous goal distance bounds the first attempt of the search.
+    const bool had_goal = last_plan_.found;
+    const FrontierSearchHint hint{last_plan_.start, last_plan_.distance_m / g.resolution};
+    closest = closestFrontier(knowledge_, robot_cell, search_, config_.search,
+                              had_goal ? &hint : nullptr, allowed);
+    metrics_.planning_cells_settled += static_cast<std::int64_t>(closest.cells_settled);
+    return closest;
+  };
+
+  GoalSelector* selector = strategy_->selector();
+  FrontierSearchStatus status = FrontierSearchStatus::NoReachableFrontier;
+  const Cell start = planStart();
+  if (!any) {
+    last_plan_ = FrontierSearchResult{};
+    last_plan_.status = FrontierSearchStatus::NoReachableFrontier;
+    last_plan_.robot_cell = last_plan_.start = robot_cell;
+    search_.begin(g.width, g.height);  // no stale field for the viewer
+  } else if (start.x < 0) {
+    last_plan_ = FrontierSearchResult{};
+    last_plan_.status = status = g.contains(robot_cell) ? FrontierSearchStatus::NoTraversableStart
+                                                        : FrontierSearchStatus::StartOutsideMap;
+    last_plan_.robot_cell = last_plan_.start = robot_cell;
+  } else if (selector == nullptr) {
+    // A strategy without a selector of its own goes to the closest frontier.
+    last_plan_ = runClosest();
+    status = last_plan_.status;
+    if (last_plan_.found) adopt(last_plan_, last_plan_.frontier, reason);
+  } else {
+    // Goals that cannot be reached are given up one by one and the selector asked again.
+    for (int attempt = 0; attempt < 16 && !has_goal_; ++attempt) {
+      SimGoalContext ctx(knowledge_, pose_, time_s_, robot_cell, start,
+                         allowed == nullptr ? nullptr : &goal_allowed_, config_.scanner.max_range_m,
+                         config_.search.cross_thin_unknown, distance_field_, rng_, runClosest);
+      const std::optional<Goal> goal = selector->choose(ctx);
+      metrics_.planning_cells_settled += static_cast<std::int64_t>(ctx.distanceCellsSettled());
+      if (ctx.searchedClosest()) {
+        last_plan_ = closest;
+        status = closest.status;
+      }
+      if (!goal) break;
+      const Cell frontier = goal->frontier.value_or(goal->cell);
+      if (!(ctx.searchedClosest() && closest.found && closest.goal == goal->cell)) {
+        // Not the search's own goal: plan to it.
+        last_plan_ = pathToCell(knowledge_, robot_cell, goal->cell, search_, config_.search);
+        metrics_.planning_cells_settled += static_cast<std::int64_t>(last_plan_.cells_settled);
+      }
+      if (last_plan_.found) {
+        status = FrontierSearchStatus::Found;
+        adopt(last_plan_, frontier, reason);
+        // A new goal far from the one attempted starts a new attempt.
+        const Vec2 f = g.cellCenter(frontier), t = g.cellCenter(attempt_target_);
+        if (!attempt_active_ || std::hypot(f.x - t.x, f.y - t.y) > 2.0 * config_.robot.radius_m) {
+          attempt_active_ = true;
+          attempt_target_ = frontier;
+          attempt_failures_ = 0;
+          attempt_best_m_ = attempt_best_at_failure_m_ = std::hypot(f.x - pose_.x, f.y - pose_.y);
+          attempt_progress_s_ = time_s_;
+        }
+      } else {
+        abandon(frontier, "unreachable");
+        allowed = goal_allowed_.empty() ? nullptr : goal_allowed_.data();
+        status = FrontierSearchStatus::NoReachableFrontier;
+      }
     }
-    follower_.setPath(path_, pose_);
-    if (turn_first_) follower_.turnToPath(pose_);
-    turn_first_ = false;
-    checked_blocked_version_ = knowledge_.blockedVersion();
-    path_cells_.clear();
-    for (double s = 0.0; s <= path_.length(); s += g.resolution) {
-      const Vec2 p = path_.sample(s).position;
-      const Cell c = g.toCell(p.x, p.y);
-      const auto i = g.contains(c) ? static_cast<std::uint32_t>(g.index(c)) : 0xFFFFFFFFu;
-      if (path_cells_.empty() || path_cells_.back().index != i) path_cells_.push_back({i, s});
-    }
-    events_.push_back({time_s_, "replan",
-                       std::string(replanReasonName(reason)) +
-                           fmt(" goal=%.3f,%.3f", g.cellCenter(r.goal).x, g.cellCenter(r.goal).y)});
-  } else if (r.status == FrontierSearchStatus::NoReachableFrontier && !scanned_here_) {
+  }
+
+  if (has_goal_) {
+    // planned
+  } else if (status == FrontierSearchStatus::NoReachableFrontier && !scanned_here_) {
     // Before declaring the map explored, look once more with a full stationary turn from
     // here: a moving scanner leaves gaps that one revolution in place may still open.
     events_.push_back(
         {time_s_, "replan", std::string(replanReasonName(reason)) + " none reachable: final scan"});
     scan_beams_left_ = scanner_.beamsPerRevolution();
     events_.push_back({time_s_, "final_scan_start", ""});
-  } else if (r.status == FrontierSearchStatus::NoReachableFrontier) {
+  } else if (status == FrontierSearchStatus::NoReachableFrontier) {
     // No valid frontier is reachable: exploration is complete.
-    events_.push_back({time_s_, "replan",
-                       std::string(replanReasonName(reason)) + " no reachable valid frontier"});
+    events_.push_back(
+        {time_s_, "replan",
+         std::string(replanReasonName(reason)) + " no reachable valid frontier" +
+             (blacklist_.empty() ? std::string()
+                                 : " (" + std::to_string(blacklist_.size()) + " barred)")});
     metrics_.planning_wall_s += seconds(Clock::now() - t0);
     follower_.clearPath();
+    attempt_active_ = false;
+    if (config_.exploration.return_home && !returning_) {
+      returning_ = true;
+      completed_time_s_ = time_s_;
+      completed_path_m_ = metrics_.path_length_m;
+      events_.push_back({time_s_, "return_home", fmt("to x=%.3f y=%.3f", start_.x, start_.y)});
+      if (!planHome(ReplanReason::GoalReached)) finishReturn();
+      return;
+    }
     end(RunStatus::Complete);
     return;
   } else {
@@ -251,6 +419,112 @@ void Simulation::plan(ReplanReason reason) {
         {time_s_, "replan", std::string(replanReasonName(reason)) + " robot not in C-space"});
   }
   metrics_.planning_wall_s += seconds(Clock::now() - t0);
+}
+
+bool Simulation::planHome(ReplanReason reason) {
+  const GridGeometry& g = knowledge_.geometry();
+  const Cell robot_cell = g.toCell(pose_.x, pose_.y);
+  const Cell home = g.toCell(start_.x, start_.y);
+  has_goal_ = false;
+  path_ = ReferencePath();
+  grid_path_.clear();
+  if (++home_attempts_ > 50) return false;
+  // Within a cell of the start: home already.
+  if (std::hypot(pose_.x - start_.x, pose_.y - start_.y) <= std::max(g.resolution, 0.05))
+    return false;
+  last_plan_ = pathToCell(knowledge_, robot_cell, home, search_, config_.search);
+  metrics_.planning_cells_settled += static_cast<std::int64_t>(last_plan_.cells_settled);
+  if (!last_plan_.found) {
+    events_.push_back({time_s_, "replan", "home: no path to the start"});
+    return false;
+  }
+  adopt(last_plan_, home, reason);
+  return true;
+}
+
+void Simulation::finishReturn() {
+  follower_.clearPath();
+  has_goal_ = false;
+  end(RunStatus::Complete);
+}
+
+void Simulation::abandon(Cell target, const std::string& why) {
+  const GridGeometry& g = knowledge_.geometry();
+  ++metrics_.goals_abandoned;
+  const double radius_m = config_.exploration.blacklist_radius_m > 0.0
+                              ? config_.exploration.blacklist_radius_m
+                              : 2.0 * config_.robot.radius_m;
+  const int rc = std::max(1, static_cast<int>(std::ceil(radius_m / g.resolution)));
+  blacklist_.push_back(
+      {target, rc, time_s_ + config_.exploration.blacklist_s, knownInDisc(target, rc)});
+  events_.push_back({time_s_, "abandon",
+                     why + fmt(" goal=%.3f,%.3f", g.cellCenter(target).x, g.cellCenter(target).y)});
+  attempt_active_ = false;
+  attempt_failures_ = 0;
+  rebuildGoalAllowed();
+}
+
+std::size_t Simulation::knownInDisc(Cell c, int rc) const {
+  const GridGeometry& g = knowledge_.geometry();
+  std::size_t n = 0;
+  for (int dy = -rc; dy <= rc; ++dy) {
+    const int y = c.y + dy;
+    if (y < 0 || y >= g.height) continue;
+    const int hw = isqrtFloor(static_cast<long long>(rc) * rc - static_cast<long long>(dy) * dy);
+    for (int x = std::max(0, c.x - hw); x <= std::min(g.width - 1, c.x + hw); ++x)
+      n += knowledge_.state(g.index({x, y})) != CellState::Unknown;
+  }
+  return n;
+}
+
+void Simulation::refreshBlacklist() {
+  if (blacklist_.empty()) return;
+  const std::size_t before = blacklist_.size();
+  // An entry lapses when its time is up, or once the scanner has changed its surroundings
+  // (5 % of the disc's cells newly known): the reason it failed may be gone.
+  std::erase_if(blacklist_, [&](const Barred& b) {
+    if (time_s_ >= b.until_s) return true;
+    const std::size_t disc = static_cast<std::size_t>(3.14159 * b.radius_cells * b.radius_cells);
+    return knownInDisc(b.cell, b.radius_cells) >=
+           b.known_cells + std::max<std::size_t>(1, disc / 20);
+  });
+  if (blacklist_.size() != before) rebuildGoalAllowed();
+}
+
+void Simulation::rebuildGoalAllowed() {
+  const GridGeometry& g = knowledge_.geometry();
+  if (blacklist_.empty()) {
+    goal_allowed_ = in_area_;  // empty without an area
+    return;
+  }
+  if (in_area_.empty())
+    goal_allowed_.assign(g.size(), 1);
+  else
+    goal_allowed_ = in_area_;
+  for (const Barred& b : blacklist_) {
+    const int rc = b.radius_cells;
+    for (int dy = -rc; dy <= rc; ++dy) {
+      const int y = b.cell.y + dy;
+      if (y < 0 || y >= g.height) continue;
+      const int hw = isqrtFloor(static_cast<long long>(rc) * rc - static_cast<long long>(dy) * dy);
+      for (int x = std::max(0, b.cell.x - hw); x <= std::min(g.width - 1, b.cell.x + hw); ++x)
+        goal_allowed_[g.index({x, y})] = 0;
+    }
+  }
+}
+
+void Simulation::trackGoalProgress() {
+  if (!attempt_active_ || !has_goal_ || returning_) return;
+  const Vec2 t = knowledge_.geometry().cellCenter(attempt_target_);
+  const double d = std::hypot(t.x - pose_.x, t.y - pose_.y);
+  // Progress is coming closer by a few cells (not creeping by rounding).
+  if (d < attempt_best_m_ - std::max(0.05, 2.0 * knowledge_.geometry().resolution)) {
+    attempt_best_m_ = d;
+    attempt_progress_s_ = time_s_;
+  } else if (time_s_ - attempt_progress_s_ >= config_.exploration.goal_no_progress_s) {
+    abandon(attempt_target_, fmt("no progress for %.0f s", time_s_ - attempt_progress_s_));
+    abandon_event_ = true;
+  }
 }
 
 bool Simulation::goalFrontierExplored() {
@@ -435,6 +709,17 @@ bool Simulation::step() {
       end(RunStatus::Finished);
       return false;
     }
+  } else if (scan_beams_left_ == 0 && returning_) {
+    // On the way home: arrive, or plan again when the way is blocked.
+    const bool failed = contact_event_ || follow_failed_event_ || guard_blocked_event_ ||
+                        pathBlocked() || !has_goal_;
+    if (goal_reached_event_ || (failed && !planHome(ReplanReason::PathBlocked))) {
+      finishReturn();
+      metrics_.wall_s += seconds(Clock::now() - wall0);
+      return false;
+    }
+    scan_finished_event_ = goal_reached_event_ = contact_event_ = follow_failed_event_ = false;
+    guard_blocked_event_ = held_near_goal_event_ = false;
   } else if (scan_beams_left_ == 0) {
     StrategyEvents ev;
     ev.scan_finished = scan_finished_event_;
@@ -445,6 +730,8 @@ bool Simulation::step() {
     ev.goal_explored = has_goal_ && strategy_->watchesGoalFrontier() && goalFrontierExplored();
     ev.idle = !has_goal_ && !ev.scan_finished && !ev.goal_reached;
     ev.held_near_goal = held_near_goal_event_;
+    ev.goal_abandoned = abandon_event_;
+    if (ev.goal_reached) attempt_active_ = false;  // the attempt succeeded
     const StrategyAction action = strategy_->decide({knowledge_, pose_, time_s_, ev});
     if (action == StrategyAction::Replan) {
       const ReplanReason reason =
@@ -459,7 +746,7 @@ bool Simulation::step() {
       startScan(true);
     }
     scan_finished_event_ = goal_reached_event_ = contact_event_ = follow_failed_event_ = false;
-    guard_blocked_event_ = held_near_goal_event_ = false;
+    guard_blocked_event_ = held_near_goal_event_ = abandon_event_ = false;
   }
 
   // 3. Control.
@@ -558,6 +845,7 @@ bool Simulation::step() {
   time_s_ = static_cast<double>(tick_) * dt_;
   metrics_.exploration_time_s = time_s_;
 
+  trackGoalProgress();
   if (std::hypot(pose_.x - progress_anchor_.x, pose_.y - progress_anchor_.y) > 0.25) {
     progress_anchor_ = {pose_.x, pose_.y};
     last_progress_s_ = time_s_;

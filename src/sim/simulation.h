@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "mapping/knowledge_map.h"
 #include "planning/frontier_search.h"
+#include "planning/path_distance_field.h"
 #include "planning/reference_path.h"
 #include "robot/diff_drive.h"
 #include "robot/path_follower.h"
@@ -75,6 +77,13 @@ class Simulation {
   }
   /// True while a stationary full scan is under way.
   bool scanning() const { return scan_beams_left_ > 0; }
+  /// True while driving back to the start after the last goal (exploration.return_home).
+  bool returningHome() const { return returning_; }
+  /// One byte per cell, 1 where a frontier cell may be a goal (inside the exploration area,
+  /// not blacklisted); empty when every cell may.
+  const std::vector<std::uint8_t>& goalAllowed() const { return goal_allowed_; }
+  /// One byte per cell, 1 inside the exploration area; empty without an area.
+  const std::vector<std::uint8_t>& inArea() const { return in_area_; }
   const Strategy& strategy() const { return *strategy_; }
 
   /// For manual strategies: the operator's command, held until changed; forward speed
@@ -87,6 +96,22 @@ class Simulation {
   // Everything of the result but the recorded series.
   RunResult summary() const;
   void plan(ReplanReason reason);
+  // Follows 'r' (a found plan): sets the goal, the reference path and the cells to watch.
+  void adopt(const FrontierSearchResult& r, Cell frontier, ReplanReason reason);
+  // The cell plans start from: the robot's, or the nearest traversable one.
+  Cell planStart() const;
+  // Gives up the current goal attempt: bars the cells around 'target' for a while.
+  void abandon(Cell target, const std::string& why);
+  // Drops blacklist entries whose time is up or whose surroundings the scanner has changed,
+  // and rebuilds goal_allowed_ when the list changed.
+  void refreshBlacklist();
+  void rebuildGoalAllowed();
+  std::size_t knownInDisc(Cell c, int radius_cells) const;
+  // Goal attempts: progress towards the target, failures in a row.
+  void trackGoalProgress();
+  // exploration.return_home: plans back to the start; false if no path is found.
+  bool planHome(ReplanReason reason);
+  void finishReturn();
   void startScan(bool is_stop);
   bool pathBlocked();
   // True once the goal's frontier region is explored (planning.goal_region_m); otherwise the
@@ -194,6 +219,33 @@ class Simulation {
   std::vector<std::uint8_t> in_start_component_;
   // Per knowledge-map block: free cells of the start component.
   std::vector<std::uint32_t> component_free_in_block_;
+
+  // Goal selection (SPEC 7): the distance field shared by a decision's queries, the run's
+  // random generator, the cells that may be goals.
+  PathDistanceField distance_field_;
+  std::mt19937_64 rng_;
+  std::vector<std::uint8_t> in_area_;
+  std::vector<std::uint8_t> goal_allowed_;
+  struct Barred {
+    Cell cell;
+    int radius_cells;
+    double until_s;
+    std::size_t known_cells;  // known cells of its disc when it was barred
+  };
+  std::vector<Barred> blacklist_;
+  // The goal being attempted: its frontier cell, failures in a row, best distance so far.
+  bool attempt_active_ = false;
+  Cell attempt_target_{};
+  int attempt_failures_ = 0;
+  double attempt_best_m_ = 0.0;
+  double attempt_best_at_failure_m_ = 0.0;
+  double attempt_progress_s_ = 0.0;
+  bool abandon_event_ = false;
+  // Return home: on the way back since the exploration completed at completed_time_s_.
+  bool returning_ = false;
+  double completed_time_s_ = 0.0;
+  double completed_path_m_ = 0.0;
+  int home_attempts_ = 0;
 
   RunMetrics metrics_;
   std::vector<TrajectorySample> trajectory_;

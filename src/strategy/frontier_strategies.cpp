@@ -1,7 +1,9 @@
-// The paper's four strategies (SPEC 7). They differ only in two choices, so one class with
-// two switches serves all four; each keeps its own registry entry and id.
+// The built-in strategies. The paper's four (SPEC 7) are one goal selector, `closest` (BFFPQ's
+// first valid frontier popped), under the four settings of the two timing switches; the
+// literature's baselines are each one file with its own selector, registered here.
 #include <memory>
 
+#include "strategy/baseline_selectors.h"
 #include "strategy/operator_strategy.h"
 #include "strategy/strategy.h"
 
@@ -9,46 +11,28 @@ namespace exsim {
 
 namespace {
 
-struct FrontierPolicy {
-  /// Stop and scan a full revolution on reaching the goal (else replan at once).
-  bool stop_at_goal;
-  /// Replan as soon as the goal frontier is explored en route (else keep going to the goal).
-  bool replan_when_explored;
-};
-
-class FrontierStrategy final : public Strategy {
+/// The paper's goal: the closest valid frontier by the run's own search.
+class ClosestSelector final : public GoalSelector {
  public:
-  FrontierStrategy(std::string id, FrontierPolicy policy) : id_(std::move(id)), policy_(policy) {}
-
-  std::string id() const override { return id_; }
-
-  StrategyAction decide(const StrategyView& view) override {
-    const StrategyEvents& e = view.events;
-    // A blocked path or a contact is replanned at once, without stopping, in every strategy.
-    if (e.contact || e.path_blocked || e.follow_failed) return StrategyAction::Replan;
-    if (e.scan_finished || e.idle) return StrategyAction::Replan;
-    if (e.goal_reached)
-      return policy_.stop_at_goal ? StrategyAction::StopAndScan : StrategyAction::Replan;
-    // Held just short of the goal by unseen space: a stopping strategy scans from here (its
-    // scan looks into that space anyway); the others wait for the turning scanner.
-    if (e.held_near_goal && policy_.stop_at_goal) return StrategyAction::StopAndScan;
-    if (e.goal_explored && policy_.replan_when_explored) return StrategyAction::Replan;
-    return StrategyAction::Continue;
+  std::optional<Goal> choose(GoalContext& context) override {
+    const FrontierSearchResult& r = context.closestFrontier();
+    if (!r.found) return std::nullopt;
+    return Goal{r.goal, r.frontier};
   }
-  bool watchesGoalFrontier() const override { return policy_.replan_when_explored; }
-
- private:
-  std::string id_;
-  FrontierPolicy policy_;
 };
 
 }  // namespace
 
 void registerBuiltinStrategies(StrategyRegistry& registry) {
   auto add = [&registry](const std::string& id, const std::string& description,
-                         FrontierPolicy policy) {
-    registry.add(id, description,
-                 [id, policy] { return std::make_unique<FrontierStrategy>(id, policy); });
+                         TimingPolicy timing) {
+    StrategyInfo info;
+    info.id = id;
+    info.description = description;
+    info.selector = "closest";
+    info.timing = timing;
+    registry.addSelector(std::move(info),
+                         [](const StrategyParams&) { return std::make_unique<ClosestSelector>(); });
   };
   add("ssrg",
       "Stop-scan-replanning-go: stop and scan at each goal, keep going when the goal is explored "
@@ -65,6 +49,10 @@ void registerBuiltinStrategies(StrategyRegistry& registry) {
   add("cr",
       "Continuously-replanning: never stop, replan at each goal and when the goal is explored",
       {false, true});
+  registerNearestEuclidStrategy(registry);
+  registerInfoGainStrategy(registry);
+  registerCostUtilityStrategy(registry);
+  registerRandomFrontierStrategy(registry);
   registerOperatorStrategy(registry);
 }
 

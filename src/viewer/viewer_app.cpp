@@ -165,7 +165,7 @@ class ViewerApp {
     RecordOptions record;
     record.trajectory = !o.out_dir.empty();
     sim_ = std::make_unique<Simulation>(
-        o.world, o.config, defaultStrategyRegistry().create(o.strategy), o.start, record);
+        o.world, o.config, makeStrategy(o.strategy, o.config), o.start, record);
     manual_ = sim_->strategy().manual();
     if (!o.script.empty()) player_.emplace(o.script);
     speed_ = static_cast<float>(std::clamp(o.speed, 1.0, 1000.0));

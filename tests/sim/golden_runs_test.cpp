@@ -39,6 +39,9 @@ std::string hex(std::uint64_t h) {
 std::string runDigest(const RunResult& r) {
   nlohmann::json j = nlohmann::json::parse(runResultJson(r, nullptr, -1));
   for (const char* wall : {"planning_wall_s", "wall_s", "real_time_factor"}) j.erase(wall);
+  // Fields added after the hashes were taken (goal selection): the old fields must not move.
+  for (const char* added : {"goals_abandoned", "return_path_m", "return_time_s"}) j.erase(added);
+  j["replans_by_reason"].erase("goal_abandoned");
   std::string s = j.dump();
   for (const RunEvent& e : r.events) {
     char t[32];

@@ -1,0 +1,82 @@
+// info-gain: Gonzalez-Banos & Latombe (2002), "Navigation strategies for exploring indoor
+// environments" (IJRR 21(10-11)): candidates q near the frontier, score A(q) exp(-lambda L(q))
+// with A the unknown area a 360 degree scan from q would see (GoalContext::informationGain) and
+// L the path distance to q. lambda = 0 picks the most informative candidate wherever it is;
+// as lambda grows the score is ruled by L and the choice becomes the nearest frontier.
+//
+// Candidates: for each frontier region, its cell nearest to the robot and up to
+// samples_per_region - 1 more of its cells drawn uniformly (without replacement) from the
+// run's seeded generator, so a large region is represented along its length.
+#include <cmath>
+#include <limits>
+
+#include "strategy/baseline_selectors.h"
+
+namespace exsim {
+
+namespace {
+
+std::size_t drawBelow(std::mt19937_64& rng, std::size_t n) {
+  const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
+  std::uint64_t x;
+  do {
+    x = rng();
+  } while (x >= limit);
+  return static_cast<std::size_t>(x % n);
+}
+
+class InfoGainSelector final : public GoalSelector {
+ public:
+  InfoGainSelector(double lambda_per_m, int samples)
+      : lambda_per_m_(lambda_per_m), samples_(samples) {}
+
+  std::optional<Goal> choose(GoalContext& context) override {
+    const GridGeometry& g = context.knowledge().geometry();
+    std::optional<Goal> best;
+    double best_score = -1.0;
+    for (const FrontierRegionInfo& r : context.frontierRegions()) {
+      std::vector<Cell> candidates{r.nearest_cell};
+      std::vector<std::uint32_t> pool = r.cells;
+      for (int k = 1; k < samples_ && !pool.empty(); ++k) {
+        const std::size_t i = drawBelow(context.rng(), pool.size());
+        const std::uint32_t c = pool[i];
+        pool[i] = pool.back();
+        pool.pop_back();
+        candidates.push_back(g.cellAt(c));
+      }
+      for (const Cell& q : candidates) {
+        const double L = context.pathDistance(q);
+        if (!std::isfinite(L)) continue;
+        const double score = context.informationGain(q) * std::exp(-lambda_per_m_ * L);
+        if (score > best_score) best_score = score, best = Goal{q, q};
+      }
+    }
+    return best;
+  }
+
+ private:
+  double lambda_per_m_;
+  int samples_;
+};
+
+}  // namespace
+
+void registerInfoGainStrategy(StrategyRegistry& registry) {
+  StrategyInfo info;
+  info.id = "info-gain";
+  info.description =
+      "Gonzalez-Banos & Latombe 2002: the candidate near a frontier maximising "
+      "gain * exp(-lambda * path); stop and scan at each goal";
+  info.selector = "info-gain";
+  info.timing = {true, false};
+  info.params = {
+      {"lambda_per_m", "Weight of the path distance in exp(-lambda L) [1/m]", 0.2, 0.0, 100.0},
+      {"samples_per_region", "Candidate cells per frontier region (the nearest + random ones)", 3,
+       1, 1000}};
+  registry.addSelector(std::move(info), [](const StrategyParams& p) {
+    return std::make_unique<InfoGainSelector>(p.get("lambda_per_m"),
+                                              static_cast<int>(p.get("samples_per_region")));
+  });
+}
+
+}  // namespace exsim
