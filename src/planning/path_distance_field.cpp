@@ -73,7 +73,7 @@ bool PathDistanceField::settle() {
   return false;
 }
 
-std::uint32_t PathDistanceField::scaledDistance(Cell c) {
+std::uint32_t PathDistanceField::scaledDistance(Cell c, std::uint32_t within) {
   if (map_ == nullptr || c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_)
     return kUnreachedDistance;
   const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) +
@@ -81,14 +81,19 @@ std::uint32_t PathDistanceField::scaledDistance(Cell c) {
   // A cell no step enters is never settled: answer without searching the whole component.
   if (!done_[i] && !plannerTraversable(*map_, i, cross_)) return kUnreachedDistance;
   while (!done_[i]) {
-    if (!settle()) return kUnreachedDistance;
+    // Every cell closer than the last one settled is final: past 'within', give up.
+    if (frontier_distance_ > within || !settle()) return kUnreachedDistance;
   }
-  return dist_[i];
+  return dist_[i] <= within ? dist_[i] : kUnreachedDistance;
 }
 
-double PathDistanceField::distanceM(Cell c) {
+double PathDistanceField::distanceM(Cell c, double within_m) {
   const double res = map_ != nullptr ? map_->geometry().resolution : 1.0;
-  const std::uint32_t own = scaledDistance(c);
+  const double w = within_m / res * kStepCostPerCell;
+  const std::uint32_t within =
+      w >= static_cast<double>(kMaxScaledDistance) ? kMaxScaledDistance
+                                                   : static_cast<std::uint32_t>(std::max(0.0, w));
+  const std::uint32_t own = scaledDistance(c, within);
   if (own != kUnreachedDistance) return own / kStepCostPerCell * res;
   // Not a cell to stand on (a frontier cell, say): from the nearest traversable neighbour.
   // Neighbours are settled in order of distance, so settle until every neighbour that can
@@ -96,12 +101,12 @@ double PathDistanceField::distanceM(Cell c) {
   std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
   for (int k = 0; k < 8; ++k) {
     const Cell n{c.x + kGridDirections[k].dx, c.y + kGridDirections[k].dy};
-    const std::uint32_t d = scaledDistance(n);
+    const std::uint32_t d = scaledDistance(n, within);
     if (d == kUnreachedDistance) continue;
     const std::uint64_t step = k < 4 ? kOrthogonalStepCost : kDiagonalStepCost;
     best = std::min(best, static_cast<std::uint64_t>(d) + step);
   }
-  if (best == std::numeric_limits<std::uint64_t>::max())
+  if (best == std::numeric_limits<std::uint64_t>::max() || best > within)
     return std::numeric_limits<double>::infinity();
   return static_cast<double>(best) / kStepCostPerCell * res;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -24,11 +25,13 @@ class PathDistanceField {
   /// traversable: then every distance is +infinity, unless relocated by the caller).
   void reset(const KnowledgeMap& map, Cell start, bool cross_thin_unknown);
 
-  /// Scaled distance (kStepCostPerCell per cell) of a traversable cell, or kUnreachedDistance.
-  std::uint32_t scaledDistance(Cell c);
+  /// Scaled distance (kStepCostPerCell per cell) of a traversable cell, or kUnreachedDistance
+  /// if it is unreachable or farther than 'within' (then the search stops there).
+  std::uint32_t scaledDistance(Cell c, std::uint32_t within = kMaxScaledDistance);
   /// Distance in metres to stand on 'c' if it is traversable, else to stand next to it (the
-  /// nearest traversable 8-neighbour plus that step); +infinity if unreachable.
-  double distanceM(Cell c);
+  /// nearest traversable 8-neighbour plus that step); +infinity if unreachable or farther
+  /// than 'within_m'.
+  double distanceM(Cell c, double within_m = std::numeric_limits<double>::infinity());
   /// Cells settled so far (the work done).
   std::size_t settled() const { return settled_; }
 

@@ -59,12 +59,12 @@ const std::vector<FrontierRegionInfo>& SimGoalContext::frontierRegions() {
   return *regions_;
 }
 
-double SimGoalContext::pathDistance(Cell cell) {
+double SimGoalContext::pathDistance(Cell cell, double within_m) {
   if (!field_ready_) {
     field_.reset(map_, start_, cross_);
     field_ready_ = true;
   }
-  return field_.distanceM(cell);
+  return field_.distanceM(cell, within_m);
 }
 
 double SimGoalContext::euclideanDistance(Cell cell) const {

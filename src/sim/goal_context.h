@@ -31,7 +31,7 @@ class SimGoalContext final : public GoalContext {
   double timeS() const override { return time_s_; }
   Cell robotCell() const override { return robot_cell_; }
   const std::vector<FrontierRegionInfo>& frontierRegions() override;
-  double pathDistance(Cell cell) override;
+  double pathDistance(Cell cell, double within_m) override;
   double euclideanDistance(Cell cell) const override;
   double informationGain(Cell cell) override;
   const FrontierSearchResult& closestFrontier() override;

@@ -3,7 +3,9 @@
 // (its cell nearest to the robot) scores U - beta V, with U the unknown area a scan there
 // would see (m^2, GoalContext::informationGain) and V its path distance (m). beta trades
 // square metres of new area against metres of driving.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <limits>
 
 #include "strategy/baseline_selectors.h"
@@ -17,13 +19,28 @@ class CostUtilitySelector final : public GoalSelector {
   explicit CostUtilitySelector(double beta) : beta_(beta) {}
 
   std::optional<Goal> choose(GoalContext& context) override {
+    struct Candidate {
+      Cell q;
+      double gain, bound;  // bound: the score if the path were the straight line
+    };
+    std::vector<Candidate> candidates;
+    for (const FrontierRegionInfo& r : context.frontierRegions()) {
+      const double u = context.informationGain(r.nearest_cell);
+      candidates.push_back({r.nearest_cell, u, u - beta_ * context.euclideanDistance(r.nearest_cell)});
+    }
+    // Best bound first: a path is never shorter than the straight line (see info-gain).
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
     std::optional<Goal> best;
     double best_score = -std::numeric_limits<double>::infinity();
-    for (const FrontierRegionInfo& r : context.frontierRegions()) {
-      const double V = context.pathDistance(r.nearest_cell);
+    for (const Candidate& c : candidates) {
+      if (best && c.bound <= best_score) break;
+      const double within = best && beta_ > 0.0 ? (c.gain - best_score) / beta_
+                                                : std::numeric_limits<double>::infinity();
+      const double V = context.pathDistance(c.q, within);
       if (!std::isfinite(V)) continue;
-      const double score = context.informationGain(r.nearest_cell) - beta_ * V;
-      if (score > best_score) best_score = score, best = Goal{r.nearest_cell, r.nearest_cell};
+      const double score = c.gain - beta_ * V;
+      if (score > best_score) best_score = score, best = Goal{c.q, c.q};
     }
     return best;
   }

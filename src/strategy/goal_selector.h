@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -54,9 +55,12 @@ class GoalContext {
   virtual const std::vector<FrontierRegionInfo>& frontierRegions() = 0;
   /// Shortest-path distance from the robot over the planner's C-space, with exactly BFFPQ's
   /// step costs; for a cell the robot cannot stand on (a frontier cell), the distance to its
-  /// nearest traversable 8-neighbour plus that step. +infinity if unreachable. One resumable
-  /// Dijkstra per decision serves every query. [Units: m]
-  virtual double pathDistance(Cell cell) = 0;
+  /// nearest traversable 8-neighbour plus that step. +infinity if unreachable, or farther
+  /// than 'within_m' (a selector that knows how far a candidate may be and still win says
+  /// so, and the search stops there). One resumable Dijkstra per decision serves every
+  /// query. [Units: m]
+  virtual double pathDistance(Cell cell,
+                              double within_m = std::numeric_limits<double>::infinity()) = 0;
   /// Straight-line distance from the robot's position to the cell's centre. [Units: m]
   virtual double euclideanDistance(Cell cell) const = 0;
   /// Unknown area a 360 degree scan from the cell would see on the current knowledge map

@@ -7,6 +7,7 @@
 // Candidates: for each frontier region, its cell nearest to the robot and up to
 // samples_per_region - 1 more of its cells drawn uniformly (without replacement) from the
 // run's seeded generator, so a large region is represented along its length.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,24 +33,41 @@ class InfoGainSelector final : public GoalSelector {
 
   std::optional<Goal> choose(GoalContext& context) override {
     const GridGeometry& g = context.knowledge().geometry();
-    std::optional<Goal> best;
-    double best_score = -1.0;
+    struct Candidate {
+      Cell q;
+      double gain, bound;  // bound: the score if the path were the straight line
+    };
+    std::vector<Candidate> candidates;
     for (const FrontierRegionInfo& r : context.frontierRegions()) {
-      std::vector<Cell> candidates{r.nearest_cell};
+      std::vector<Cell> cells{r.nearest_cell};
       std::vector<std::uint32_t> pool = r.cells;
       for (int k = 1; k < samples_ && !pool.empty(); ++k) {
         const std::size_t i = drawBelow(context.rng(), pool.size());
-        const std::uint32_t c = pool[i];
+        cells.push_back(g.cellAt(pool[i]));
         pool[i] = pool.back();
         pool.pop_back();
-        candidates.push_back(g.cellAt(c));
       }
-      for (const Cell& q : candidates) {
-        const double L = context.pathDistance(q);
-        if (!std::isfinite(L)) continue;
-        const double score = context.informationGain(q) * std::exp(-lambda_per_m_ * L);
-        if (score > best_score) best_score = score, best = Goal{q, q};
+      for (const Cell& q : cells) {
+        const double a = context.informationGain(q);
+        candidates.push_back({q, a, a * std::exp(-lambda_per_m_ * context.euclideanDistance(q))});
       }
+    }
+    // Best bound first (ties: the order drawn): a path is never shorter than the straight
+    // line, so once a bound falls below the best score no later candidate can win, and each
+    // path query only needs to look as far as would still beat the best.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+    std::optional<Goal> best;
+    double best_score = -1.0;
+    for (const Candidate& c : candidates) {
+      if (best && c.bound <= best_score) break;
+      double within = std::numeric_limits<double>::infinity();
+      if (best && lambda_per_m_ > 0.0 && best_score > 0.0)
+        within = std::log(c.gain / best_score) / lambda_per_m_;
+      const double L = context.pathDistance(c.q, within);
+      if (!std::isfinite(L)) continue;
+      const double score = c.gain * std::exp(-lambda_per_m_ * L);
+      if (score > best_score) best_score = score, best = Goal{c.q, c.q};
     }
     return best;
   }

@@ -56,7 +56,7 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
   SimConfig config;
   auto w = world(c.map);
   const Pose2 start = startForSeed(*w, config, c.seed);
-  Simulation sim(w, config, defaultStrategyRegistry().create(c.strategy), start);
+  Simulation sim(w, config, makeStrategy(c.strategy, config), start);
   double max_wheel = 0;
   while (sim.step()) {
   }
@@ -102,7 +102,7 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
     }
   }
   EXPECT_EQ(stops, r.metrics.stops);
-  if (c.strategy == "srg" || c.strategy == "cr") {
+  if (!defaultStrategyRegistry().info(c.strategy).timing.stop_at_goal) {
     EXPECT_EQ(stops, 0);
     EXPECT_EQ(scans, 1);
   } else {
@@ -112,11 +112,21 @@ TEST_P(StrategyRuns, ExploresCompletelyWithoutContactWithinWheelBounds) {
   }
 }
 
+// Every registered strategy that plans (so a new one is exercised without a line here): the
+// paper's four on simple and office-cluttered with three seeds, the others (slower goal
+// selection, see docs/strategies.md) on simple with two.
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (const char* map : {"simple", "office-cluttered"}) {
-    for (const char* s : {"ssrg", "srg", "crs", "cr"}) {
-      for (std::uint64_t seed : {1, 2, 3}) out.push_back({map, s, seed});
+  const StrategyRegistry& reg = defaultStrategyRegistry();
+  for (const std::string& s : reg.ids()) {
+    if (reg.info(s).manual) continue;
+    const bool paper = reg.info(s).selector == "closest";
+    for (const char* map : {"simple", "office-cluttered"}) {
+      if (!paper && std::string(map) != "simple") continue;
+      for (std::uint64_t seed : {1, 2, 3}) {
+        if (!paper && seed == 3) continue;
+        out.push_back({map, s, seed});
+      }
     }
   }
   return out;

@@ -12,10 +12,15 @@ StrategyAction decide(Strategy& s, StrategyEvents e) {
   return s.decide({map, Pose2{}, 0.0, e});
 }
 
-TEST(StrategyRegistry, BuiltinsAreThePapersFourInOrder) {
-  // The paper's four, then the manual "operator" (driven in exsim view).
+TEST(StrategyRegistry, BuiltinsAreThePapersFourThenTheBaselines) {
+  // The paper's four, the literature's baselines, then the manual "operator" (exsim view).
   EXPECT_EQ(defaultStrategyRegistry().ids(),
-            (std::vector<std::string>{"ssrg", "srg", "crs", "cr", "operator"}));
+            (std::vector<std::string>{"ssrg", "srg", "crs", "cr", "nearest-euclid", "info-gain",
+                                      "cost-utility", "random-frontier", "operator"}));
+  for (const char* id : {"ssrg", "srg", "crs", "cr"})
+    EXPECT_EQ(defaultStrategyRegistry().info(id).selector, "closest") << id;
+  EXPECT_EQ(defaultStrategyRegistry().info("operator").selector, "manual");
+  EXPECT_TRUE(defaultStrategyRegistry().info("operator").manual);
   for (const auto& id : defaultStrategyRegistry().ids())
     EXPECT_EQ(defaultStrategyRegistry().create(id)->id(), id);
 }
@@ -70,6 +75,34 @@ TEST(FrontierStrategies, FollowTheSpecTable) {
     StrategyEvents scanned;
     scanned.scan_finished = true;
     EXPECT_EQ(decide(*s, scanned), StrategyAction::Replan);
+  }
+}
+
+TEST(StrategyRegistry, SettingsChooseTheTimingOfAnySelector) {
+  // info-gain stops at its goals by default; under cr's timing it replans instead.
+  StrategyParams p = defaultStrategyRegistry().defaultParams("info-gain");
+  EXPECT_TRUE(p.timing.stop_at_goal);
+  EXPECT_DOUBLE_EQ(p.get("lambda_per_m"), 0.2);
+  p.timing = {false, true};
+  auto s = defaultStrategyRegistry().create("info-gain", &p);
+  StrategyEvents reached;
+  reached.goal_reached = true;
+  EXPECT_EQ(decide(*s, reached), StrategyAction::Replan);
+  StrategyEvents explored;
+  explored.goal_explored = true;
+  EXPECT_EQ(decide(*s, explored), StrategyAction::Replan);
+  EXPECT_TRUE(s->watchesGoalFrontier());
+  EXPECT_NE(s->selector(), nullptr);
+  EXPECT_THROW(p.get("no_such_key"), std::logic_error);
+}
+
+TEST(StrategyRegistry, AnAbandonedGoalIsReplannedAtOnce) {
+  StrategyEvents e;
+  e.goal_abandoned = true;
+  for (const char* id : {"ssrg", "srg", "crs", "cr"}) {
+    auto s = defaultStrategyRegistry().create(id);
+    EXPECT_EQ(decide(*s, e), StrategyAction::Replan) << id;
+    EXPECT_EQ(s->replanReason(e), ReplanReason::GoalAbandoned) << id;
   }
 }
 
