@@ -39,9 +39,6 @@ std::string hex(std::uint64_t h) {
 std::string runDigest(const RunResult& r) {
   nlohmann::json j = nlohmann::json::parse(runResultJson(r, nullptr, -1));
   for (const char* wall : {"planning_wall_s", "wall_s", "real_time_factor"}) j.erase(wall);
-  // Fields added after the hashes were taken (goal selection): the old fields must not move.
-  for (const char* added : {"goals_abandoned", "return_path_m", "return_time_s"}) j.erase(added);
-  j["replans_by_reason"].erase("goal_abandoned");
   std::string s = j.dump();
   for (const RunEvent& e : r.events) {
     char t[32];
@@ -60,30 +57,30 @@ struct GoldenRun {
 
 // The paper's four strategies at the maps' own resolution (1 cm), default config.
 constexpr GoldenRun kGoldenRuns[] = {
-    {"simple", "ssrg", 1, "2d253dd543d80e34"},
-    {"simple", "srg", 1, "8a785694fc69b201"},
-    {"simple", "crs", 1, "7f1a9a3bd3d2d3c3"},
-    {"simple", "cr", 1, "e87d55be72cea835"},
-    {"simple", "ssrg", 2, "2bdf57e75ce31d52"},
-    {"simple", "srg", 2, "f3f05804c1819b28"},
-    {"simple", "crs", 2, "f312979843ef9a0f"},
-    {"simple", "cr", 2, "cf3cb26e1c97f55d"},
-    {"simple", "ssrg", 3, "d95f400db30f41e9"},
-    {"simple", "srg", 3, "656a75d8ba9cea0b"},
-    {"simple", "crs", 3, "44b6bfdd029c7c7e"},
-    {"simple", "cr", 3, "01652dcb569c325e"},
-    {"office-cluttered", "ssrg", 1, "ceb1f396268ba5f2"},
-    {"office-cluttered", "srg", 1, "dedf42fc7cbbd19d"},
-    {"office-cluttered", "crs", 1, "665733b03e47bbb1"},
-    {"office-cluttered", "cr", 1, "b6c4fd1cb73486bb"},
-    {"office-cluttered", "ssrg", 2, "617062d5cd7231c7"},
-    {"office-cluttered", "srg", 2, "935d08ff1b2b0111"},
-    {"office-cluttered", "crs", 2, "ebe34091bae15f9a"},
-    {"office-cluttered", "cr", 2, "e0052d13f37caf7c"},
-    {"office-cluttered", "ssrg", 3, "3b19db765d4f02d9"},
-    {"office-cluttered", "srg", 3, "e6a1ce44ab14b0da"},
-    {"office-cluttered", "crs", 3, "c73eabb0efac31f9"},
-    {"office-cluttered", "cr", 3, "805907dab4417240"},
+    {"simple", "ssrg", 1, "bee37ad8d70b74c9"},
+    {"simple", "srg", 1, "5863573daf814678"},
+    {"simple", "crs", 1, "c0b54972e5196c82"},
+    {"simple", "cr", 1, "63917cb6d2dc6f48"},
+    {"simple", "ssrg", 2, "3f91486c766397af"},
+    {"simple", "srg", 2, "5977438094dcb591"},
+    {"simple", "crs", 2, "29c64ef6ce68c66e"},
+    {"simple", "cr", 2, "ac6ecf2e2acce87a"},
+    {"simple", "ssrg", 3, "8669842b9436f43c"},
+    {"simple", "srg", 3, "f4c8fc81867112a0"},
+    {"simple", "crs", 3, "61a3222a73a6ac1f"},
+    {"simple", "cr", 3, "baa2a4c5d0d544b5"},
+    {"office-cluttered", "ssrg", 1, "22280a2b8a4ae0b9"},
+    {"office-cluttered", "srg", 1, "fa860a79b1c884ec"},
+    {"office-cluttered", "crs", 1, "51a11be05001d258"},
+    {"office-cluttered", "cr", 1, "b0d19077343df4e8"},
+    {"office-cluttered", "ssrg", 2, "e2aa510adf371bb4"},
+    {"office-cluttered", "srg", 2, "0e96bffddcb3d5ea"},
+    {"office-cluttered", "crs", 2, "abb3f8843d44b551"},
+    {"office-cluttered", "cr", 2, "a3e0ab86fbde7ae1"},
+    {"office-cluttered", "ssrg", 3, "52c9b739418a4168"},
+    {"office-cluttered", "srg", 3, "fb9b235ae004c017"},
+    {"office-cluttered", "crs", 3, "0bd6c03d2d3b7eea"},
+    {"office-cluttered", "cr", 3, "0e0bb0313d11d4cf"},
 };
 
 std::shared_ptr<const World> goldenWorld(const std::string& name) {
