@@ -18,6 +18,7 @@
 #include "render/image.h"
 #include "render/plan_drawing.h"
 #include "sensor/scanner.h"
+#include "sim/sim_config.h"
 
 namespace exsim::cli {
 
@@ -30,7 +31,9 @@ struct PlanArgs {
   std::string scanner = "vz400";
   double resolution_m = 0.0;
   double image_resolution_m = 0.0;
-  double robot_radius_m = 0.35;
+  double robot_radius_m = 0.0;  // 0 = robot.radius_m of the config
+  std::string config;
+  std::vector<std::string> sets;
   bool known_free_only = false;
   std::string out;
   int max_side = 1600;
@@ -47,8 +50,10 @@ void plan(const PlanArgs& a) {
   const TruthMap& truth = lm.truth;
   const GridGeometry& g = truth.geometry();
 
-  MappingConfig mc;
-  mc.robot_radius_m = a.robot_radius_m;
+  // The C-space of a run: robot radius plus the clearance margin, from the same config.
+  SimConfig config = loadSimConfig(a.config, a.sets);
+  if (a.robot_radius_m > 0.0) config.robot.radius_m = a.robot_radius_m;
+  MappingConfig mc = config.mapping();
   KnowledgeMap km(g, mc);
   const RotatingScanner scanner(sc);
   // The robot stands still, so beam k leaves at heading + beamAngle(k).
@@ -59,11 +64,11 @@ void plan(const PlanArgs& a) {
       km.scanBeam(truth, {pose.x, pose.y}, pose.theta + scanner.beamAngle(k), sc);
   }
 
-  FrontierSearchConfig fc;
+  FrontierSearchConfig fc = config.search;
   fc.cross_thin_unknown = !a.known_free_only;
   // The paper's breadth-first filling as it is (Fig. 2), not the simulation's bounded search.
   fc.bounded_search = false;
-  SmoothingConfig smoothing;
+  SmoothingConfig smoothing = config.smoothing;
   DijkstraWorkspace ws;
   const auto t0 = std::chrono::steady_clock::now();
   const FrontierPlan p = planClosestFrontier(km, g.toCell(pose.x, pose.y), ws, fc, smoothing);
@@ -145,7 +150,11 @@ void addPlanCommands(CLI::App& app) {
   sc->add_option("--image-resolution", a->image_resolution_m,
                  "Metres per pixel of a plain .png/.pgm map image (required for those)")
       ->check(CLI::NonNegativeNumber);
-  sc->add_option("--robot-radius", a->robot_radius_m, "Robot disc radius in metres (default 0.35)")
+  sc->add_option("--config", a->config, "YAML config file (robot, planner margin, frontier rule)");
+  sc->add_option("--set", a->sets, "Override one setting, key=value (repeatable)");
+  sc->add_option("--robot-radius", a->robot_radius_m,
+                 "Robot disc radius in metres (default: robot.radius_m, 0.35; the C-space adds "
+                 "planner.clearance_margin_m as in runs)")
       ->check(CLI::PositiveNumber);
   sc->add_flag("--known-free-only", a->known_free_only,
                "Plan over known free cells only (do not cross thin unknown slivers between beams)");

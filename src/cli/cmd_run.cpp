@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "experiment/run_output.h"
 #include "experiment/single_run.h"
 #include "grid/error.h"
+#include "grid/format_number.h"
 #include "render/snapshot.h"
 #include "strategy/strategy.h"
 
@@ -15,7 +17,7 @@ namespace exsim::cli {
 
 void addRunCommands(CLI::App& app) {
   struct RunArgs {
-    std::string map, strategy, start, config, out, snapshot;
+    std::string map, strategy, start, config, out, snapshot, area;
     std::uint64_t seed = 0;
     std::vector<std::string> sets;
   };
@@ -34,11 +36,15 @@ void addRunCommands(CLI::App& app) {
   seed->excludes(start);
   run->add_option("--config", args->config, "YAML config file (see exsim config)");
   run->add_option("--set", args->sets, "Override one setting, key=value (repeatable)");
+  run->add_option("--area", args->area,
+                  "Exploration area X0,Y0,X1,Y1 (m): no goal outside, coverage inside "
+                  "(exploration.area)");
   run->add_option("--out", args->out,
                   "Write run.json, trajectory.csv, timeline.csv, events.csv here");
   run->add_option("--snapshot", args->snapshot,
                   "Write a PNG of the final knowledge map, path and trajectory");
   run->callback([args, start] {
+    if (!args->area.empty()) args->sets.push_back("exploration.area=" + args->area);
     SimConfig config = loadSimConfig(args->config, args->sets);
     // Fail on a bad id before loading the map; a manual strategy needs someone to drive.
     if (defaultStrategyRegistry().create(args->strategy)->manual())
@@ -77,14 +83,66 @@ void addRunCommands(CLI::App& app) {
       "config", "Print the effective configuration as YAML (defaults, a file, --set)");
   config->add_option("--config", cfg->config, "YAML config file to start from");
   config->add_option("--set", cfg->sets, "Override one setting, key=value (repeatable)");
-  config->callback([cfg] { std::cout << configToYaml(loadSimConfig(cfg->config, cfg->sets)); });
+  config->add_option("--strategy", cfg->strategy,
+                     "List the strategy.* settings of this strategy only (default: all)");
+  config->callback([cfg] {
+    std::vector<std::string> ids;
+    if (!cfg->strategy.empty()) {
+      (void)defaultStrategyRegistry().info(cfg->strategy);  // an unknown id is an error
+      ids.push_back(cfg->strategy);
+    }
+    std::cout << configToYaml(loadSimConfig(cfg->config, cfg->sets), ids);
+  });
 
+  auto json_out = std::make_shared<bool>(false);
   CLI::App* strategies =
       app.add_subcommand("strategies", "List the registered exploration strategies");
-  strategies->callback([] {
+  strategies->add_flag("--json", *json_out, "Print them as a JSON array");
+  strategies->callback([json_out] {
     const auto& reg = defaultStrategyRegistry();
-    for (const auto& id : reg.ids())
-      std::printf("%-6s %s\n", id.c_str(), reg.description(id).c_str());
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const auto& id : reg.ids()) {
+      const StrategyInfo& info = reg.info(id);
+      nlohmann::ordered_json j;
+      j["id"] = id;
+      j["selector"] = info.selector;
+      if (info.manual) {
+        j["timing"] = nullptr;
+      } else {
+        j["timing"] = {{"stop_at_goal", info.timing.stop_at_goal},
+                       {"replan_when_goal_explored", info.timing.replan_when_goal_explored}};
+      }
+      j["description"] = info.description;
+      nlohmann::ordered_json params = nlohmann::ordered_json::array();
+      for (const auto& p : info.params)
+        params.push_back({{"key", "strategy." + id + "." + p.key},
+                          {"default", p.default_value},
+                          {"min", p.min},
+                          {"max", p.max},
+                          {"doc", p.doc}});
+      j["parameters"] = params;
+      all.push_back(j);
+    }
+    if (*json_out) {
+      std::cout << all.dump(2) << std::endl;
+      return;
+    }
+    std::printf("%-16s %-16s %-22s %s\n", "id", "selector", "timing", "description");
+    for (const auto& j : all) {
+      std::string timing = "-";
+      if (!j["timing"].is_null()) {
+        timing = std::string(j["timing"]["stop_at_goal"].get<bool>() ? "stop" : "go") + "," +
+                 (j["timing"]["replan_when_goal_explored"].get<bool>() ? "replan-explored"
+                                                                       : "keep-going");
+      }
+      std::printf("%-16s %-16s %-22s %s\n", j["id"].get<std::string>().c_str(),
+                  j["selector"].get<std::string>().c_str(), timing.c_str(),
+                  j["description"].get<std::string>().c_str());
+      for (const auto& p : j["parameters"])
+        std::printf("%-16s   %s = %s  (%s)\n", "", p["key"].get<std::string>().c_str(),
+                    formatNumber(p["default"].get<double>()).c_str(),
+                    p["doc"].get<std::string>().c_str());
+    }
   });
 }
 

@@ -17,6 +17,7 @@
 #include "render/image.h"
 #include "render/map_drawing.h"
 #include "sensor/scanner.h"
+#include "sim/sim_config.h"
 
 namespace exsim::cli {
 
@@ -29,7 +30,9 @@ struct ScanArgs {
   std::string scanner = "vz400";
   double resolution_m = 0.0;
   double image_resolution_m = 0.0;
-  double robot_radius_m = 0.35;
+  double robot_radius_m = 0.0;  // 0 = robot.radius_m of the config
+  std::string config;
+  std::vector<std::string> sets;
   std::string out;
   int max_side = 1600;
   bool json = false;
@@ -44,13 +47,15 @@ void scan(const ScanArgs& a) {
   const LoadedMap lm = loadMapAtPose(a.map, opt, pose);
   const TruthMap& truth = lm.truth;
   const GridGeometry& g = truth.geometry();
-  MappingConfig mc;
-  mc.robot_radius_m = a.robot_radius_m;
+  // The C-space of a run: robot radius plus the clearance margin, from the same config.
+  SimConfig config = loadSimConfig(a.config, a.sets);
+  if (a.robot_radius_m > 0.0) config.robot.radius_m = a.robot_radius_m;
+  MappingConfig mc = config.mapping();
   KnowledgeMap km(g, mc);
   const RotatingScanner scanner(sc);
   KnowledgeOverlay overlay;
   overlay.robot = pose;
-  overlay.robot_radius_m = a.robot_radius_m;
+  overlay.robot_radius_m = config.robot.radius_m;
   // The robot stands still, so beam k leaves at heading + beamAngle(k).
   const std::int64_t total =
       static_cast<std::int64_t>(a.revolutions) * scanner.beamsPerRevolution();
@@ -133,7 +138,11 @@ void addScanCommands(CLI::App& app) {
   sc->add_option("--image-resolution", a->image_resolution_m,
                  "Metres per pixel of a plain .png/.pgm map image (required for those)")
       ->check(CLI::NonNegativeNumber);
-  sc->add_option("--robot-radius", a->robot_radius_m, "Robot disc radius in metres (default 0.35)")
+  sc->add_option("--config", a->config, "YAML config file (robot, planner margin, frontier rule)");
+  sc->add_option("--set", a->sets, "Override one setting, key=value (repeatable)");
+  sc->add_option("--robot-radius", a->robot_radius_m,
+                 "Robot disc radius in metres (default: robot.radius_m, 0.35; the C-space adds "
+                 "planner.clearance_margin_m as in runs)")
       ->check(CLI::PositiveNumber);
   sc->add_option("--out", a->out, "Output PNG file")->required();
   sc->add_option("--max-side", a->max_side, "Largest image side in pixels (default 1600)")

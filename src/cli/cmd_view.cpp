@@ -21,7 +21,8 @@ namespace exsim::cli {
 namespace {
 
 struct ViewArgs {
-  std::string map, strategy, start, config, out, screenshot, input_script, speed, layers, focus;
+  std::string map, strategy, start, config, out, screenshot, input_script, speed, layers, focus,
+      area;
   std::uint64_t seed = 0;
   std::vector<std::string> sets;
   bool operator_mode = false;
@@ -82,7 +83,9 @@ void view(const ViewArgs& a, bool explicit_start, bool explicit_speed) {
     if (!(o.focus->theta > 0.0)) throw InputError(expected);
   }
   o.script = a.input_script.empty() ? std::vector<ScriptedKey>{} : loadInputScript(a.input_script);
-  o.config = loadSimConfig(a.config, a.sets);
+  std::vector<std::string> sets = a.sets;
+  if (!a.area.empty()) sets.push_back("exploration.area=" + a.area);
+  o.config = loadSimConfig(a.config, sets);
   o.world = loadWorld(a.map, o.config.map);
   if (explicit_start) {
     o.start = parsePose(a.start, "--start");
@@ -126,6 +129,7 @@ void addViewCommands(CLI::App& app) {
   seed->excludes(start);
   v->add_option("--config", args->config, "YAML config file (see exsim config)");
   v->add_option("--set", args->sets, "Override one setting, key=value (repeatable)");
+  v->add_option("--area", args->area, "Exploration area X0,Y0,X1,Y1 (m), as exsim run --area");
   v->add_option("--out", args->out,
                 "When the run ends, write run.json, trajectory.csv, timeline.csv, events.csv here "
                 "(as exsim run --out)");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "grid/grid_geometry.h"
+
 namespace exsim {
 
 std::vector<std::uint32_t> validFrontierCells(const KnowledgeMap& map) {
@@ -51,6 +53,52 @@ std::vector<FrontierRegion> validFrontierRegions(const KnowledgeMap& map) {
     out.push_back(std::move(reg));
   }
   return out;
+}
+
+Cell nearestValidFrontierWithin(const KnowledgeMap& map, Cell from, int r) {
+  const GridGeometry& g = map.geometry();
+  // Rows by distance from the cell's, each only as wide as can still beat the best, so the
+  // common case (a valid cell a few cells away) reads a few short rows.
+  const long long r2 = static_cast<long long>(r) * r;
+  long long best = r2;  // the largest squared distance still acceptable
+  int best_dy = 0, best_dx = 0;
+  Cell found{-1, -1};
+  const int shift = KnowledgeMap::kCandidateBlockShift;
+  for (int a = 0; a <= r && static_cast<long long>(a) * a <= best; ++a) {
+    for (const int dy : {-a, a}) {
+      if (a == 0 && dy > 0) break;
+      const int y = from.y + dy;
+      if (y < 0 || y >= g.height) continue;
+      const long long dy2 = static_cast<long long>(dy) * dy;
+      if (dy2 > best) continue;
+      const int xr = std::min(isqrtFloor(best - dy2), r);
+      for (int dx = -xr; dx <= xr; ++dx) {
+        const int x = from.x + dx;
+        if (x < 0 || x >= g.width) continue;
+        // Valid cells are candidates: skip the rest of a candidate block that holds none.
+        if (map.candidatesInBlock(x >> shift, y >> shift) == 0) {
+          dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
+          continue;
+        }
+        const long long d2 = static_cast<long long>(dx) * dx + dy2;
+        if (d2 > best) continue;
+        if (found.x >= 0 && d2 == best && (dy > best_dy || (dy == best_dy && dx > best_dx)))
+          continue;
+        const Cell c{x, y};
+        const std::size_t i = g.index(c);
+        const std::uint8_t p = map.passage(i);
+        if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
+            KnowledgeMap::kPassFrontier)
+          continue;
+        if (map.isValidFrontier(i)) {
+          best = d2;
+          best_dy = dy, best_dx = dx;
+          found = c;
+        }
+      }
+    }
+  }
+  return found;
 }
 
 }  // namespace exsim

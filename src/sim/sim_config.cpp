@@ -122,7 +122,8 @@ ParameterList describeParameters(SimConfig& c) {
   out.push_back({"exploration.return_home", &e.return_home,
                  "After the last goal, drive back to the start (timed apart)"});
   out.push_back({"exploration.max_goal_failures", &e.max_goal_failures,
-                 "Failed attempts in a row after which a goal is abandoned", 1, 1000});
+                 "Contacts or follow failures in a row (no progress between) that abandon a goal",
+                 1, 1000});
   out.push_back({"exploration.goal_no_progress_s", &e.goal_no_progress_s,
                  "A goal the robot has not come closer to for this long is abandoned [s]", 1e-3,
                  1e7});

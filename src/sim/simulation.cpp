@@ -9,6 +9,7 @@
 
 #include "grid/error.h"
 #include "grid/map_io.h"
+#include "mapping/frontier_regions.h"
 #include "planning/path_smoothing.h"
 #include "robot/contact.h"
 #include "robot/diff_drive.h"
@@ -530,50 +531,10 @@ void Simulation::trackGoalProgress() {
 bool Simulation::goalFrontierExplored() {
   const GridGeometry& g = knowledge_.geometry();
   if (knowledge_.isValidFrontier(g.index(goal_frontier_))) return false;
-  // The cell is explored; the frontier region it belonged to may not be: aim at the valid
-  // frontier cell nearest to it within the region radius (ties: the smaller dy, then dx), if
-  // any. Rows by distance from the cell's, each only as wide as can still beat the best, so
-  // the common case (a valid cell a few cells away) reads a few short rows.
+  // The cell is explored; the frontier region it belonged to may not be: aim at its valid
+  // frontier cell nearest to the one aimed at, within the region radius, if any.
   const int r = static_cast<int>(std::floor(config_.search.goal_region_m / g.resolution + 1e-9));
-  const long long r2 = static_cast<long long>(r) * r;
-  long long best = r2;  // the largest squared distance still acceptable
-  int best_dy = 0, best_dx = 0;
-  Cell found{-1, -1};
-  const int shift = KnowledgeMap::kCandidateBlockShift;
-  for (int a = 0; a <= r && static_cast<long long>(a) * a <= best; ++a) {
-    for (const int dy : {-a, a}) {
-      if (a == 0 && dy > 0) break;
-      const int y = goal_frontier_.y + dy;
-      if (y < 0 || y >= g.height) continue;
-      const long long dy2 = static_cast<long long>(dy) * dy;
-      if (dy2 > best) continue;
-      const int xr = std::min(isqrtFloor(best - dy2), r);
-      for (int dx = -xr; dx <= xr; ++dx) {
-        const int x = goal_frontier_.x + dx;
-        if (x < 0 || x >= g.width) continue;
-        // Valid cells are candidates: skip the rest of a candidate block that holds none.
-        if (knowledge_.candidatesInBlock(x >> shift, y >> shift) == 0) {
-          dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
-          continue;
-        }
-        const long long d2 = static_cast<long long>(dx) * dx + dy2;
-        if (d2 > best) continue;
-        if (found.x >= 0 && d2 == best && (dy > best_dy || (dy == best_dy && dx > best_dx)))
-          continue;
-        const Cell c{x, y};
-        const std::size_t i = g.index(c);
-        const std::uint8_t p = knowledge_.passage(i);
-        if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
-            KnowledgeMap::kPassFrontier)
-          continue;
-        if (knowledge_.isValidFrontier(i)) {
-          best = d2;
-          best_dy = dy, best_dx = dx;
-          found = c;
-        }
-      }
-    }
-  }
+  const Cell found = nearestValidFrontierWithin(knowledge_, goal_frontier_, r);
   if (found.x < 0) return true;
   goal_frontier_ = found;
   return false;

@@ -101,8 +101,9 @@ TEST(PlanCli, ClosedRoomHasNoGoal) {
   EXPECT_TRUE(j["goal"].is_null()) << r.out;
   EXPECT_EQ(j["status"], "no-reachable-frontier");
   // The whole C-space of the room was searched: interior cells 32..89 on each axis, less the
-  // 7 cells (0.35 m) next to each wall: 44 x 44 cells, if the scan saw every wall cell.
-  EXPECT_NEAR(j["cells_settled"].get<double>(), 44.0 * 44.0, 60.0);
+  // 8 cells next to each wall (the run's C-space radius: 0.35 m robot + 0.08 m margin =
+  // 8.6 cells): 42 x 42 cells, if the scan saw every wall cell.
+  EXPECT_NEAR(j["cells_settled"].get<double>(), 42.0 * 42.0, 60.0);
   EXPECT_TRUE(fs::exists(dir.file("p.png")));
 }
 

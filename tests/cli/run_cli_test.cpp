@@ -162,3 +162,54 @@ TEST(ConfigCli, PrintsEveryKeyAndReadsItBack) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StrategiesCli, ListsTheEightWithSelectorsTimingsAndParameters) {
+  const auto r = exsim_cli_test::runExsim("strategies --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::vector<std::string> ids;
+  for (const auto& s : j) ids.push_back(s["id"]);
+  EXPECT_EQ(ids,
+            (std::vector<std::string>{"ssrg", "srg", "crs", "cr", "nearest-euclid", "info-gain",
+                                      "cost-utility", "random-frontier", "operator"}));
+  EXPECT_EQ(j[1]["selector"], "closest");
+  EXPECT_EQ(j[1]["timing"]["stop_at_goal"], false);
+  EXPECT_EQ(j[5]["parameters"][0]["key"], "strategy.info-gain.lambda_per_m");
+  const auto table = exsim_cli_test::runExsim("strategies");
+  ASSERT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("cost-utility     cost-utility"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("strategy.cost-utility.beta_m2_per_m = 5"), std::string::npos);
+}
+
+TEST(StrategiesCli, StrategySettingsAreValidatedAndPrinted) {
+  auto r = exsim_cli_test::runExsim(
+      "run --map simple --strategy info-gain --set strategy.info-gain.lambda_per_m=-3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("strategy.info-gain.lambda_per_m"), std::string::npos) << r.err;
+  r = exsim_cli_test::runExsim("run --map simple --strategy ssrg --set strategy.ssrg.nope=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("strategy.ssrg.nope"), std::string::npos) << r.err;
+  r = exsim_cli_test::runExsim("run --map simple --strategy ssrg --area 1,2,3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("exploration.area"), std::string::npos) << r.err;
+  r = exsim_cli_test::runExsim("config --strategy cost-utility");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("cost-utility.beta_m2_per_m: 5"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("info-gain.lambda_per_m"), std::string::npos);
+  EXPECT_EQ(exsim_cli_test::runExsim("config --strategy nope").code, 2);
+}
+
+TEST(StrategiesCli, AnyStrategyRunsInAnAreaUnderAnyTiming) {
+  const auto r = exsim_cli_test::runExsim(
+      "run --map simple --strategy nearest-euclid --seed 1 --area 0,0,6,8 "
+      "--set strategy.nearest-euclid.stop_at_goal=false --set map.resolution_m=0.04");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "complete");
+  EXPECT_EQ(j["stops"], 0);  // the timing switch took
+  EXPECT_EQ(j["contacts"], 0);
+}
+
+}  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_runner.h"
+#include "sim/sim_config.h"
 
 #include "grid/map_io.h"
 #include "mapping/frontier_regions.h"
@@ -72,7 +73,8 @@ TEST(ScanCli, JsonCountsAreConsistentWithTheLibrary) {
 
   // The same scan through the library gives the same numbers.
   const LoadedMap lm = loadMap("simple");
-  KnowledgeMap km(lm.truth.geometry(), MappingConfig{});
+  // The C-space of a run: the robot radius plus the clearance margin (SimConfig::mapping).
+  KnowledgeMap km(lm.truth.geometry(), SimConfig{}.mapping());
   const RotatingScanner s(scannerPreset("vz400"));
   for (int k = 0; k < 360; ++k) km.scanBeam(lm.truth, {7.3, 2.3}, 0.5 + s.beamAngle(k), s.config());
   EXPECT_EQ(j["free_cells"].get<std::size_t>(), km.freeCount());
