@@ -692,6 +692,30 @@ std::string mapKindName(MapKind kind) {
   return spec(kind).name;
 }
 
+std::optional<GeneratedMapName> parseGeneratedMapName(const std::string& name) {
+  const auto at = name.rfind('@');
+  if (at == std::string::npos || at + 1 >= name.size() || name.size() - at > 20)
+    return std::nullopt;
+  const std::string kind = name.substr(0, at);
+  for (const auto& s : kSpecs) {
+    if (kind != s.name) continue;
+    std::uint64_t seed = 0;
+    for (std::size_t i = at + 1; i < name.size(); ++i) {
+      const char c = name[i];
+      if (c < '0' || c > '9') return std::nullopt;
+      const auto digit = static_cast<std::uint64_t>(c - '0');
+      if (seed > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) return std::nullopt;
+      seed = seed * 10 + digit;
+    }
+    return GeneratedMapName{s.kind, seed};
+  }
+  return std::nullopt;
+}
+
+std::string generatedMapName(MapKind kind, std::uint64_t seed) {
+  return mapKindName(kind) + "@" + std::to_string(seed);
+}
+
 std::vector<MapKind> allMapKinds() {
   std::vector<MapKind> kinds;
   for (const auto& s : kSpecs) kinds.push_back(s.kind);

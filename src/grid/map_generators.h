@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,16 @@ Vec2 generatedSizeM(MapKind kind);
 /// ceil(size / resolution) cells per side. Throws InputError for a resolution outside
 /// (0, coarsestResolution(kind)].
 GridGeometry generatedGeometry(MapKind kind, double resolution_m = 0.0);
+
+/// A map of a generated family, named "KIND@SEED" ("office-cluttered@17").
+struct GeneratedMapName {
+  MapKind kind = MapKind::Simple;
+  std::uint64_t seed = 0;
+};
+/// Parses "KIND@SEED" (SEED a whole number); nullopt for any other text.
+std::optional<GeneratedMapName> parseGeneratedMapName(const std::string& name);
+/// "KIND@SEED", as parsed by parseGeneratedMapName.
+std::string generatedMapName(MapKind kind, std::uint64_t seed);
 
 /// Generates a map of 'kind' from 'seed': same seed, same cells, on every machine.
 /// 'resolution_m' 0 uses defaultResolution(kind). The layout is drawn in whole centimetres

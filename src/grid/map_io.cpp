@@ -567,6 +567,17 @@ LoadedMap loadMap(const std::string& name_or_path, const MapLoadOptions& options
   if (options.max_cells == 0) throw InputError("max_cells: expected a number > 0");
   LoadedMap out;
   RawMap raw;
+  if (const auto generated = parseGeneratedMapName(name_or_path)) {
+    // "KIND@SEED": a map of a generated family, drawn like the bundled ones.
+    out.name = name_or_path;
+    out.kind = mapKindName(generated->kind);
+    out.source = "generated: " + out.kind + " seed " + std::to_string(generated->seed);
+    const GridGeometry g = generatedGeometry(generated->kind, options.resolution_m);
+    checkCellLimit("map '" + out.name + "' at " + formatNumber(g.resolution) + " m", g.size(),
+                   options.max_cells);
+    out.truth = generateMap(generated->kind, generated->seed, options.resolution_m);
+    return out;
+  }
   if (const auto bundled = findBundledMap(name_or_path)) {
     out.name = bundled->name;
     out.kind = bundled->kind;
