@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,6 +63,7 @@ void addBenchCommands(CLI::App& app) {
     int jobs = 0;
     bool resume = false;
     bool no_figures = false;
+    std::string shard;
   };
   auto a = std::make_shared<Args>();
   CLI::App* bench = app.add_subcommand(
@@ -74,7 +76,12 @@ void addBenchCommands(CLI::App& app) {
   bench->add_flag("--resume", a->resume,
                   "Skip runs already finished in --out (after an interrupted bench)");
   bench->add_flag("--no-figures", a->no_figures, "Do not draw DIR/figures/ after the runs");
+  bench->add_option("--shard", a->shard,
+                    "Run only shard I of N (I/N, 0 <= I < N; a slice balanced by map area) and "
+                    "write DIR/shard.json; exsim merge joins the shards (figures are drawn then)");
   bench->callback([a] {
+    std::optional<ShardSpec> shard;
+    if (!a->shard.empty()) shard = parseShard(a->shard);
     const ExperimentSpec spec = loadExperiment(a->file);
     const std::string out =
         a->out.empty() ? "results/" + std::filesystem::path(a->file).stem().string() : a->out;
@@ -90,6 +97,7 @@ void addBenchCommands(CLI::App& app) {
     BenchOptions options;
     options.jobs = a->jobs;
     options.resume = a->resume;
+    options.shard = shard;
     const bool tty = isatty(STDERR_FILENO) != 0;
     const auto t0 = std::chrono::steady_clock::now();
     options.on_progress = [tty, t0](std::size_t done, std::size_t total,
@@ -117,12 +125,44 @@ void addBenchCommands(CLI::App& app) {
     };
     const auto records = runExperiment(spec, out, options);
     std::cout << summaryTable(summarize(spec, records));
-    std::cout << "exsim: wrote " << out << "/runs.csv and " << out << "/summary.csv\n";
+    std::cout << "exsim: wrote " << out << "/runs.csv and " << out << "/summary.csv";
+    if (shard) {
+      std::cout << " of shard " << shard->index << "/" << shard->count << " (" << records.size()
+                << " runs) and " << out << "/shard.json\n";
+      return;
+    }
+    std::cout << "\n";
     if (!a->no_figures) {
       const auto figures =
           writeExperimentFigures(readExperimentResults(spec, out), out + "/figures");
       std::cout << "exsim: wrote " << figures.size() << " figure files to " << out
                 << "/figures (exsim report " << out << " writes the report)\n";
+    }
+  });
+
+  struct MergeArgs {
+    std::string out;
+    std::vector<std::string> dirs;
+    bool no_figures = false;
+  };
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Join the shards of a sharded bench (exsim bench --shard I/N) into one directory");
+  merge->add_option("OUT", m->out, "Output directory (as exsim bench --out would write)")
+      ->required();
+  merge->add_option("DIR", m->dirs, "The shard directories, one per shard")->required();
+  merge->add_flag("--no-figures", m->no_figures, "Do not draw OUT/figures/ after the merge");
+  merge->callback([m] {
+    // A merge that does not add up exits 2 naming the runs; nothing is written before that.
+    const MergeResult merged = mergeShards(m->out, m->dirs);
+    std::cout << summaryTable(summarize(merged.spec, merged.records));
+    std::cout << "exsim: merged " << merged.records.size() << " runs from " << m->dirs.size()
+              << " shards into " << m->out << "/runs.csv and " << m->out << "/summary.csv\n";
+    if (!m->no_figures) {
+      const auto figures =
+          writeExperimentFigures(readExperimentResults(merged.spec, m->out), m->out + "/figures");
+      std::cout << "exsim: wrote " << figures.size() << " figure files to " << m->out
+                << "/figures (exsim report " << m->out << " writes the report)\n";
     }
   });
 }

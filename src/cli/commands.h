@@ -11,7 +11,7 @@ void addScanCommands(CLI::App& app);    // scan
 void addPlanCommands(CLI::App& app);    // plan
 void addFollowCommands(CLI::App& app);  // follow
 void addRunCommands(CLI::App& app);     // run, config
-void addBenchCommands(CLI::App& app);   // bench
+void addBenchCommands(CLI::App& app);   // bench, merge
 void addReportCommands(CLI::App& app);  // report, render video
 void addViewCommands(CLI::App& app);    // view
 

@@ -1,7 +1,5 @@
 #include "experiment/report.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -17,6 +15,7 @@
 #include "experiment/run_output.h"
 #include "grid/bundled_maps.h"
 #include "grid/error.h"
+#include "grid/map_generators.h"
 
 namespace exsim {
 
@@ -124,31 +123,6 @@ ExperimentResults loadExperimentResults(const std::string& dir, const ResultsRea
     throw InputError(file + ": missing; is this a directory written by exsim bench (--out DIR)?");
   }
   return readExperimentResults(loadExperiment(file), dir, options);
-}
-
-std::string experimentFileCopy(const ExperimentSpec& spec, const std::string& file_text) {
-  YAML::Node root = YAML::Load(file_text);
-  bool changed = false;
-  auto absolutise = [&](const char* key, const std::vector<std::string>& resolved) {
-    if (!root[key] || !root[key].IsSequence()) return;
-    YAML::Node list = root[key];
-    for (std::size_t i = 0; i < list.size() && i < resolved.size(); ++i) {
-      const std::string given = list[i].as<std::string>();
-      if (std::string(key) == "maps" && findBundledMap(given)) continue;
-      const std::string abs = fs::absolute(resolved[i]).lexically_normal().string();
-      if (abs != given) {
-        list[i] = abs;
-        changed = true;
-      }
-    }
-  };
-  absolutise("maps", spec.maps);
-  absolutise("operator_runs", spec.operator_runs);
-  if (!changed) return file_text;
-  YAML::Emitter e;
-  e << root;
-  return "# Copy of " + spec.path + " (map and operator-run paths made absolute)\n" +
-         std::string(e.c_str()) + "\n";
 }
 
 // ---- Statistics ----------------------------------------------------------------------------
@@ -360,6 +334,7 @@ std::vector<MapRuns> groupRuns(const ExperimentResults& res) {
   for (std::size_t m = 0; m < spec.maps.size(); ++m) {
     maps[m].name = mapStem(spec.maps[m]);
     if (auto b = findBundledMap(spec.maps[m])) maps[m].kind = b->kind;
+    if (auto g = parseGeneratedMapName(spec.maps[m])) maps[m].kind = mapKindName(g->kind);
     maps[m].by_start.resize(static_cast<std::size_t>(std::max(0, spec.starts)));
   }
   std::vector<std::vector<double>> area(spec.maps.size());

@@ -54,11 +54,6 @@ ExperimentResults readExperimentResults(const ExperimentSpec& spec, const std::s
 ExperimentResults loadExperimentResults(const std::string& dir,
                                         const ResultsReadOptions& options = {});
 
-/// The text to save as DIR/experiment.yaml for the experiment file 'file_text' (loaded as
-/// 'spec'): the file as it is, or, when it names maps or operator runs by relative path, the
-/// same YAML with those paths made absolute, so that the copy loads from its new place.
-std::string experimentFileCopy(const ExperimentSpec& spec, const std::string& file_text);
-
 /// P(X >= k) for X ~ Binomial(n, 1/2), summed exactly from the binomial coefficients
 /// (integers up to n = 62, log-space terms beyond).
 double binomialUpperTail(int n, int k);

@@ -156,4 +156,93 @@ RunSpec readRunSpec(const std::string& run_dir) {
   return spec;
 }
 
+namespace {
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+RunResult readRunResult(const std::string& run_dir, bool with_series) {
+  const std::string path = run_dir + "/run.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  RunResult r;
+  try {
+    nlohmann::json j;
+    in >> j;
+    r.map = j.at("map").get<std::string>();
+    r.strategy = j.at("strategy").get<std::string>();
+    r.has_seed = !j.at("seed").is_null();
+    if (r.has_seed) r.seed = j.at("seed").get<std::uint64_t>();
+    r.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(),
+               j.at("start").at("theta").get<double>()};
+    const std::string status = j.at("status").get<std::string>();
+    for (RunStatus s : {RunStatus::Running, RunStatus::Complete, RunStatus::Timeout,
+                        RunStatus::Stuck, RunStatus::Finished}) {
+      if (status == runStatusName(s)) r.status = s;
+    }
+    RunMetrics& m = r.metrics;
+    m.path_length_m = j.at("path_length_m").get<double>();
+    m.exploration_time_s = j.at("exploration_time_s").get<double>();
+    m.explored_area_m2 = j.at("explored_area_m2").get<double>();
+    m.coverage = j.at("coverage").get<double>();
+    m.swept_coverage = j.value("swept_coverage", m.coverage);
+    m.stops = j.at("stops").get<int>();
+    m.replans = j.at("replans").get<int>();
+    for (int i = 0; i < kReplanReasonCount; ++i) {
+      m.replans_by_reason[i] =
+          j.at("replans_by_reason").value(replanReasonName(static_cast<ReplanReason>(i)), 0);
+    }
+    m.fallbacks = j.at("fallbacks").get<int>();
+    m.contacts = j.at("contacts").get<int>();
+    m.holds = j.value("holds", 0);
+    m.time_held_s = j.value("time_held_s", 0.0);
+    m.time_stopped_s = j.at("time_stopped_s").get<double>();
+    m.time_driving_s = j.at("time_driving_s").get<double>();
+    m.time_turning_s = j.at("time_turning_s").get<double>();
+    m.max_wheel_speed_mps = j.value("max_wheel_speed_mps", 0.0);
+    m.beams = j.value("beams", std::int64_t{0});
+    m.planning_cells_settled = j.value("planning_cells_settled", std::int64_t{0});
+    m.planning_wall_s = j.at("planning_wall_s").get<double>();
+    m.wall_s = j.at("wall_s").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not a complete run.json: " + e.what());
+  }
+  if (with_series) {
+    for (const auto& c : readCsv(run_dir + "/timeline.csv")) {
+      if (c.size() < 5) continue;
+      TimelineSample t{std::stod(c[0]), std::stod(c[1]), std::stod(c[2]), std::stod(c[3]),
+                       static_cast<std::size_t>(std::stoull(c[4]))};
+      t.swept_coverage = c.size() > 5 ? std::stod(c[5]) : t.coverage;
+      r.timeline.push_back(t);
+    }
+    for (const auto& c : readCsv(run_dir + "/trajectory.csv")) {
+      if (c.size() < 7) continue;
+      TrajectorySample s;
+      s.t = std::stod(c[0]);
+      s.pose = {std::stod(c[1]), std::stod(c[2]), std::stod(c[3])};
+      s.v_left = std::stod(c[4]);
+      s.v_right = std::stod(c[5]);
+      s.mode = c[6] == "driving"   ? RobotMode::Driving
+               : c[6] == "turning" ? RobotMode::Turning
+                                   : RobotMode::Stopped;
+      r.trajectory.push_back(s);
+    }
+  }
+  return r;
+}
+
 }  // namespace exsim

@@ -32,4 +32,8 @@ struct RunSpec {
 };
 RunSpec readRunSpec(const std::string& run_dir);
 
+/// Reads a run directory's run.json back into a RunResult (metrics, status, start) and, with
+/// 'with_series', its timeline.csv and trajectory.csv. Throws InputError.
+RunResult readRunResult(const std::string& run_dir, bool with_series = true);
+
 }  // namespace exsim

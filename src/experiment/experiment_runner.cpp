@@ -1,0 +1,196 @@
+#include "experiment/experiment_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "experiment/run_output.h"
+#include "experiment/single_run.h"
+#include "grid/error.h"
+
+namespace exsim {
+
+namespace fs = std::filesystem;
+
+ShardSpec parseShard(const std::string& text, const std::string& what) {
+  const auto slash = text.find('/');
+  ShardSpec s;
+  auto number = [](const std::string& t, int& v) {
+    const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return ec == std::errc() && p == t.data() + t.size() && !t.empty();
+  };
+  if (slash == std::string::npos || !number(text.substr(0, slash), s.index) ||
+      !number(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 0 ||
+      s.index >= s.count) {
+    throw InputError(what + " '" + text + "': expected I/N with 0 <= I < N (shard I of N)");
+  }
+  return s;
+}
+
+std::vector<int> assignShards(const std::vector<double>& costs, int count) {
+  std::vector<int> shard(costs.size(), 0);
+  if (count <= 1 || costs.empty()) return shard;
+  double total = 0;
+  for (const double c : costs) total += c;
+  double before = 0;
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    // The slice holding the middle of the run's cost; by count when nothing costs anything.
+    const double mid = total > 0
+                           ? (before + 0.5 * costs[i]) / total
+                           : (static_cast<double>(i) + 0.5) / static_cast<double>(costs.size());
+    shard[i] = std::clamp(static_cast<int>(std::floor(mid * count)), 0, count - 1);
+    before += costs[i];
+  }
+  return shard;
+}
+
+std::vector<double> runCosts(const ExperimentSpec& spec, const std::vector<ExperimentRun>& runs) {
+  std::vector<double> area(spec.maps.size(), 0.0);
+  for (std::size_t m = 0; m < spec.maps.size(); ++m) area[m] = mapAreaEstimateM2(spec.maps[m]);
+  std::vector<double> costs;
+  costs.reserve(runs.size());
+  for (const auto& r : runs) costs.push_back(area[r.map_index]);
+  return costs;
+}
+
+namespace {
+
+// A map's world, loaded by the first run that needs it and dropped after its last run.
+struct WorldSlot {
+  std::mutex mutex;
+  std::shared_ptr<const World> world;
+  /// Runs of this map still to finish.
+  std::size_t remaining = 0;
+};
+
+}  // namespace
+
+std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const std::string& out_dir,
+                                            const BenchOptions& options, BenchStats* stats) {
+  const std::vector<ExperimentRun> all_runs = enumerateRuns(spec);
+  std::vector<ExperimentRun> runs;
+  ShardManifest manifest;
+  if (options.shard) {
+    const std::vector<double> costs = runCosts(spec, all_runs);
+    const std::vector<int> shard = assignShards(costs, options.shard->count);
+    manifest.experiment_hash = experimentHash(spec);
+    manifest.index = options.shard->index;
+    manifest.count = options.shard->count;
+    manifest.total_runs = all_runs.size();
+    for (std::size_t i = 0; i < all_runs.size(); ++i) {
+      manifest.total_cost += costs[i];
+      if (shard[i] != options.shard->index) continue;
+      manifest.cost += costs[i];
+      manifest.runs.push_back(runDirName(all_runs[i]));
+      runs.push_back(all_runs[i]);
+    }
+  } else {
+    runs = all_runs;
+  }
+  std::error_code ec;
+  fs::create_directories(fs::path(out_dir) / "runs", ec);
+  if (ec) throw InputError(out_dir + ": cannot create the output directory: " + ec.message());
+  if (options.shard) writeShardManifest(out_dir, manifest);
+
+  std::vector<ExperimentRecord> records(runs.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    records[k].run = runs[k];
+    records[k].dir = (fs::path(out_dir) / "runs" / runDirName(runs[k])).string();
+    bool done = false;
+    if (options.resume && fs::exists(records[k].dir + "/run.json")) {
+      try {
+        records[k].result = readRunResult(records[k].dir, false);
+        done = true;
+      } catch (const InputError&) {
+        done = false;  // unreadable: run it again
+      }
+    }
+    if (!done) todo.push_back(k);
+  }
+
+  std::vector<WorldSlot> slots(spec.maps.size());
+  for (const std::size_t k : todo) ++slots[records[k].run.map_index].remaining;
+  std::size_t alive = 0;
+
+  std::mutex mutex;
+  std::size_t finished = runs.size() - todo.size();
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  BenchStats measured;
+  // Runs are taken in canonical order (map by map), so the maps in flight are at most one per
+  // worker: a map's world is alive from its first run's start to its last run's end.
+  auto acquire = [&](std::size_t map_index) {
+    WorldSlot& slot = slots[map_index];
+    std::lock_guard<std::mutex> lock(slot.mutex);
+    if (!slot.world) {
+      slot.world = loadWorld(spec.maps[map_index], spec.config.map);
+      std::lock_guard<std::mutex> count(mutex);
+      ++measured.worlds_loaded;
+      measured.peak_worlds = std::max(measured.peak_worlds, ++alive);
+    }
+    return slot.world;
+  };
+  auto release = [&](std::size_t map_index) {
+    WorldSlot& slot = slots[map_index];
+    std::lock_guard<std::mutex> lock(slot.mutex);
+    if (--slot.remaining == 0 && slot.world) {
+      slot.world.reset();
+      std::lock_guard<std::mutex> count(mutex);
+      --alive;
+    }
+  };
+  auto worker = [&] {
+    while (true) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) return;
+      ExperimentRecord& rec = records[todo[k]];
+      try {
+        std::shared_ptr<const World> world = acquire(rec.run.map_index);
+        const Pose2 start = startForSeed(*world, spec.config, rec.run.seed);
+        RecordOptions record;
+        record.trajectory = true;
+        record.trajectory_decimation = options.trajectory_decimation;
+        RunResult result = runExploration(world, spec.config, rec.run.strategy, start, record);
+        world.reset();
+        result.seed = rec.run.seed;
+        result.has_seed = true;
+        writeRunDirectory(rec.dir, result, spec.config);
+        result.trajectory.clear();  // on disk now; keep memory flat over thousands of runs
+        result.timeline.clear();
+        result.events.clear();
+        rec.result = std::move(result);
+        release(rec.run.map_index);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = todo.size();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++finished;
+      if (options.on_progress) options.on_progress(finished, runs.size(), rec);
+    }
+  };
+  int jobs = options.jobs > 0 ? options.jobs
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, todo.size())));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < jobs; ++i) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (stats) *stats = measured;
+  if (failure) std::rethrow_exception(failure);
+
+  appendOperatorRuns(spec, records);
+  writeResultTables(spec, out_dir, records);
+  return records;
+}
+
+}  // namespace exsim

@@ -1,0 +1,425 @@
+#include "experiment/experiment_spec.h"
+
+#include <glob.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "grid/bundled_maps.h"
+#include "grid/error.h"
+#include "grid/map_generators.h"
+#include "strategy/strategy.h"
+
+namespace exsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string at(const std::string& path, const YAML::Node& n) {
+  return path + ":" + std::to_string(n.Mark().line + 1);
+}
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+std::vector<std::string> stringList(const YAML::Node& n, const std::string& path,
+                                    const std::string& key) {
+  if (!n.IsSequence() || n.size() == 0) {
+    throw InputError(at(path, n) + ": " + key + ": expected a non-empty list");
+  }
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar())
+      throw InputError(at(path, item) + ": " + key + ": expected a list of names");
+    out.push_back(item.as<std::string>());
+  }
+  return out;
+}
+
+// The largest family one `generate:` entry may expand to (a typo guard, not a resource limit).
+constexpr std::uint64_t kMaxFamilySize = 1000000;
+
+std::uint64_t wholeNumber(const YAML::Node& n, const std::string& path, const std::string& key) {
+  try {
+    const std::string s = n.as<std::string>();
+    std::size_t used = 0;
+    const std::uint64_t v = std::stoull(s, &used);
+    if (used != s.size() || s.find('-') != std::string::npos) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    throw InputError(at(path, n) + ": " + key + ": expected a non-negative whole number");
+  }
+}
+
+const char* kEntryKinds =
+    "expected a map name or file, {files: GLOB} or {generate: KIND, seeds: [FIRST, LAST]}";
+
+// One scalar `maps:` entry: a bundled name, "KIND@SEED", or a file (beside the experiment file
+// first, then as given).
+std::string scalarMap(const YAML::Node& item, const std::string& path, const fs::path& base) {
+  const std::string m = item.as<std::string>();
+  if (findBundledMap(m) || parseGeneratedMapName(m)) return m;
+  if (fs::exists(base / m)) return (base / m).string();
+  if (fs::exists(m)) return m;
+  throw InputError(at(path, item) + ": maps: '" + m +
+                   "' is neither a bundled map (exsim maps), a generated map (KIND@SEED) nor a "
+                   "file");
+}
+
+// {files: GLOB}: the matching map files in name order, the glob relative to the experiment file.
+std::vector<std::string> globMaps(const YAML::Node& item, const std::string& path,
+                                  const fs::path& base) {
+  const YAML::Node pattern_node = item["files"];
+  if (!pattern_node.IsScalar())
+    throw InputError(at(path, pattern_node) + ": maps: files: expected a glob (\"dir/*.json\")");
+  const std::string pattern = pattern_node.as<std::string>();
+  const fs::path full =
+      fs::path(pattern).is_absolute() || base.empty() ? fs::path(pattern) : base / pattern;
+  glob_t g{};
+  const int rc = ::glob(full.c_str(), GLOB_NOSORT, nullptr, &g);
+  std::vector<std::string> files;
+  if (rc == 0) {
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) files.emplace_back(g.gl_pathv[i]);
+  }
+  ::globfree(&g);
+  if (rc != 0 && rc != GLOB_NOMATCH)
+    throw InputError(at(path, pattern_node) + ": maps: files: cannot read '" + full.string() + "'");
+  // Byte order, not the locale's: the same list on every machine.
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> out;
+  for (const auto& f : files) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) continue;
+    std::string ext = fs::path(f).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".json" && ext != ".yaml" && ext != ".yml") {
+      throw InputError(at(path, pattern_node) + ": maps: files: '" + f +
+                       "' matches but is not a map file (expected .json HouseExpo or .yaml ROS "
+                       "map_server)");
+    }
+    out.push_back(f);
+  }
+  if (out.empty()) {
+    throw InputError(at(path, pattern_node) + ": maps: files: '" + pattern +
+                     "' matches no map file (looked for " + full.string() + ")");
+  }
+  return out;
+}
+
+// {generate: KIND, seeds: [FIRST, LAST]} (or seeds: N for one map): KIND@FIRST .. KIND@LAST.
+std::vector<std::string> generatedFamily(const YAML::Node& item, const std::string& path) {
+  const YAML::Node kind_node = item["generate"];
+  if (!kind_node.IsScalar())
+    throw InputError(at(path, kind_node) + ": maps: generate: expected a map kind");
+  MapKind kind;
+  try {
+    kind = parseMapKind(kind_node.as<std::string>());
+  } catch (const InputError& e) {
+    throw InputError(at(path, kind_node) + ": maps: generate: " + e.what());
+  }
+  const YAML::Node seeds = item["seeds"];
+  if (!seeds) {
+    throw InputError(at(path, item) +
+                     ": maps: generate: missing 'seeds' (expected seeds: [FIRST, LAST])");
+  }
+  std::uint64_t first = 0, last = 0;
+  if (seeds.IsScalar()) {
+    first = last = wholeNumber(seeds, path, "maps: seeds");
+  } else if (seeds.IsSequence() && seeds.size() == 2 && seeds[0].IsScalar() &&
+             seeds[1].IsScalar()) {
+    first = wholeNumber(seeds[0], path, "maps: seeds");
+    last = wholeNumber(seeds[1], path, "maps: seeds");
+  } else {
+    throw InputError(at(path, seeds) +
+                     ": maps: seeds: expected [FIRST, LAST] (inclusive) or one seed");
+  }
+  if (last < first) {
+    throw InputError(at(path, seeds) + ": maps: seeds: [" + std::to_string(first) + ", " +
+                     std::to_string(last) + "] is an empty range (expected FIRST <= LAST)");
+  }
+  if (last - first >= kMaxFamilySize) {
+    throw InputError(at(path, seeds) + ": maps: seeds: more than " +
+                     std::to_string(kMaxFamilySize) + " maps in one family");
+  }
+  std::vector<std::string> out;
+  for (std::uint64_t s = first;; ++s) {
+    out.push_back(generatedMapName(kind, s));
+    if (s == last) break;
+  }
+  return out;
+}
+
+std::vector<std::string> expandMaps(const YAML::Node& list, const std::string& path,
+                                    const fs::path& base) {
+  if (!list.IsSequence() || list.size() == 0)
+    throw InputError(at(path, list) + ": maps: expected a non-empty list");
+  std::vector<std::string> maps;
+  std::map<std::string, int> line_of_name;
+  for (const auto& item : list) {
+    std::vector<std::string> expanded;
+    if (item.IsScalar()) {
+      expanded.push_back(scalarMap(item, path, base));
+    } else if (item.IsMap()) {
+      for (const auto& kv : item) {
+        const std::string key = kv.first.as<std::string>();
+        if (key != "files" && key != "generate" && key != "seeds") {
+          throw InputError(at(path, kv.first) + ": maps: unknown key '" + key + "'; " +
+                           kEntryKinds);
+        }
+      }
+      if (item["files"] && item["generate"]) {
+        throw InputError(at(path, item) + ": maps: an entry has either files: or generate:");
+      }
+      if (item["files"]) {
+        if (item["seeds"])
+          throw InputError(at(path, item) + ": maps: seeds: belongs to generate:, not files:");
+        expanded = globMaps(item, path, base);
+      } else if (item["generate"]) {
+        expanded = generatedFamily(item, path);
+      } else {
+        throw InputError(at(path, item) + ": maps: unknown kind of entry; " + kEntryKinds);
+      }
+    } else {
+      throw InputError(at(path, item) + ": maps: " + kEntryKinds);
+    }
+    for (const auto& m : expanded) {
+      const std::string name = experimentMapName(m);
+      const int line = item.Mark().line + 1;
+      const auto [it, fresh] = line_of_name.emplace(name, line);
+      if (!fresh) {
+        throw InputError(at(path, item) + ": maps: two maps are named '" + name +
+                         "' (the other from line " + std::to_string(it->second) +
+                         "); their runs would share directories");
+      }
+      maps.push_back(m);
+    }
+  }
+  return maps;
+}
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::string experimentMapName(const std::string& map) {
+  if (findBundledMap(map) || parseGeneratedMapName(map)) return map;
+  return fs::path(map).stem().string();
+}
+
+std::uint64_t startSeed(std::uint64_t base_seed, const std::string& map, int start_index) {
+  std::uint64_t h = splitmix64(base_seed);
+  for (const unsigned char c : map) h = splitmix64(h ^ c);
+  return splitmix64(h ^ static_cast<std::uint64_t>(start_index));
+}
+
+ExperimentSpec loadExperiment(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open experiment file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(ss.str());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw InputError(path + ": expected a YAML map with maps, starts, seed and strategies");
+  ExperimentSpec spec;
+  spec.path = path;
+  for (const char* key : {"maps", "starts", "seed", "strategies"}) {
+    if (!root[key]) throw InputError(path + ": missing key '" + key + "'");
+  }
+  const fs::path base = fs::path(path).parent_path();
+  spec.maps = expandMaps(root["maps"], path, base);
+  try {
+    const double starts = root["starts"].as<double>();
+    if (starts < 1 || starts != std::floor(starts) || starts > 1e6)
+      throw YAML::Exception(root["starts"].Mark(), "");
+    spec.starts = static_cast<int>(starts);
+  } catch (const YAML::Exception&) {
+    throw InputError(at(path, root["starts"]) + ": starts: expected a whole number >= 1");
+  }
+  spec.seed = wholeNumber(root["seed"], path, "seed");
+  for (const auto& id : stringList(root["strategies"], path, "strategies")) {
+    if (!defaultStrategyRegistry().contains(id)) {
+      std::string known;
+      for (const auto& k : defaultStrategyRegistry().ids())
+        known += (known.empty() ? "" : ", ") + k;
+      throw InputError(at(path, root["strategies"]) + ": strategies: unknown strategy '" + id +
+                       "', expected one of " + known);
+    }
+    if (defaultStrategyRegistry().create(id)->manual()) {
+      throw InputError(
+          at(path, root["strategies"]) + ": strategies: '" + id +
+          "' is driven by hand; record it with exsim view --operator --out DIR and list DIR "
+          "under operator_runs");
+    }
+    spec.strategies.push_back(id);
+  }
+  if (root["operator_runs"]) {
+    for (const auto& d : stringList(root["operator_runs"], path, "operator_runs")) {
+      const fs::path p = fs::exists(base / d) ? base / d : fs::path(d);
+      if (!fs::exists(p / "run.json")) {
+        throw InputError(at(path, root["operator_runs"]) + ": operator_runs: '" + d +
+                         "' has no run.json");
+      }
+      spec.operator_runs.push_back(p.string());
+    }
+  }
+  // Every other top-level section is a config section (robot:, scanner:, sim:, ...); 'set' wins.
+  loadConfigYaml(spec.config, ss.str(), path,
+                 {"maps", "starts", "seed", "strategies", "operator_runs", "set", "name"});
+  if (root["set"]) {
+    for (const auto& kv : stringList(root["set"], path, "set")) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos)
+        throw InputError(at(path, root["set"]) + ": set: expected key=value, got '" + kv + "'");
+      applySetting(spec.config, kv.substr(0, eq), kv.substr(eq + 1), at(path, root["set"]));
+    }
+  }
+  spec.config.validate();
+  return spec;
+}
+
+std::string experimentHash(const ExperimentSpec& spec) {
+  std::ostringstream os;
+  os << "exsim experiment 1\nstarts " << spec.starts << "\nseed " << spec.seed << "\n";
+  for (const auto& m : spec.maps) os << "map " << experimentMapName(m) << "\n";
+  for (const auto& s : spec.strategies) os << "strategy " << s << "\n";
+  for (const auto& [k, v] : configEntries(spec.config)) os << "config " << k << "=" << v << "\n";
+  for (const auto& d : spec.operator_runs) os << "operator_run " << fs::path(d).filename() << "\n";
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(os.str())));
+  return buf;
+}
+
+std::string experimentFileCopy(const ExperimentSpec& spec, const std::string& file_text) {
+  YAML::Node root = YAML::Load(file_text);
+  bool changed = false;
+  // The maps as expanded: names stay names, files become absolute paths.
+  YAML::Node maps(YAML::NodeType::Sequence);
+  for (const auto& m : spec.maps) {
+    if (findBundledMap(m) || parseGeneratedMapName(m)) {
+      maps.push_back(m);
+    } else {
+      maps.push_back(fs::absolute(m).lexically_normal().string());
+    }
+  }
+  const YAML::Node given = root["maps"];
+  bool same = given.IsSequence() && given.size() == maps.size();
+  for (std::size_t i = 0; same && i < maps.size(); ++i)
+    same = given[i].IsScalar() && given[i].as<std::string>() == maps[i].as<std::string>();
+  if (!same) {
+    root["maps"] = maps;
+    changed = true;
+  }
+  if (root["operator_runs"] && root["operator_runs"].IsSequence()) {
+    YAML::Node list = root["operator_runs"];
+    for (std::size_t i = 0; i < list.size() && i < spec.operator_runs.size(); ++i) {
+      const std::string abs = fs::absolute(spec.operator_runs[i]).lexically_normal().string();
+      if (abs != list[i].as<std::string>()) {
+        list[i] = abs;
+        changed = true;
+      }
+    }
+  }
+  if (!changed) return file_text;
+  YAML::Emitter e;
+  e << root;
+  return "# Copy of " + fs::absolute(spec.path).lexically_normal().string() +
+         " (maps listed as expanded, map and operator-run paths made absolute)\n" +
+         std::string(e.c_str()) + "\n";
+}
+
+std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec) {
+  std::vector<ExperimentRun> runs;
+  for (std::size_t m = 0; m < spec.maps.size(); ++m) {
+    const std::string name = experimentMapName(spec.maps[m]);
+    for (int s = 0; s < spec.starts; ++s) {
+      // Seeded by the map's name, not its path: the same starts wherever the file lies.
+      const std::uint64_t seed = startSeed(spec.seed, name, s);
+      for (const auto& strategy : spec.strategies) {
+        ExperimentRun r;
+        r.index = runs.size();
+        r.map_index = m;
+        r.map = spec.maps[m];
+        r.strategy = strategy;
+        r.start_index = s;
+        r.seed = seed;
+        runs.push_back(r);
+      }
+    }
+  }
+  return runs;
+}
+
+std::string runDirName(const ExperimentRun& r) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%03d", r.start_index);
+  return experimentMapName(r.map) + "__" + r.strategy + "__" + buf;
+}
+
+double mapAreaEstimateM2(const std::string& map) {
+  if (const auto g = parseGeneratedMapName(map)) {
+    const Vec2 size = generatedSizeM(g->kind);
+    return size.x * size.y;
+  }
+  if (const auto bundled = findBundledMap(map)) {
+    if (bundled->kind != "ros") {
+      const Vec2 size = generatedSizeM(parseMapKind(bundled->kind));
+      return size.x * size.y;
+    }
+    return bundled->width_m * bundled->height_m;
+  }
+  std::string ext = fs::path(map).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".yaml" || ext == ".yml") {
+    const BundledMapInfo info = describeRosMap(experimentMapName(map), map);
+    return info.width_m * info.height_m;
+  }
+  if (ext == ".json") {
+    // HouseExpo: the bounding box of the outline.
+    std::ifstream in(map);
+    if (!in) throw InputError(map + ": cannot open HouseExpo JSON");
+    try {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (const auto& v : j.at("verts")) {
+        const double x = v.at(0).get<double>(), y = v.at(1).get<double>();
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+      return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 1.0;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(map + ": not a HouseExpo JSON ('verts' of [x, y] points): " + e.what());
+    }
+  }
+  return 1.0;  // a plain image: its size needs a resolution; every such map costs the same
+}
+
+}  // namespace exsim
