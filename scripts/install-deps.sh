@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
   clang-format
+  slurm-wlm munge
 )
 
 missing=()

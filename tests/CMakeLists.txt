@@ -52,3 +52,14 @@ if(TARGET exsim_viewer)
     message(STATUS "exsim: xvfb-run not found, the viewer's window tests are skipped")
   endif()
 endif()
+
+# Sharded benches through a real, throwaway single-node Slurm cluster (munged, slurmctld,
+# slurmd started and stopped by the script itself); skipped (77) when slurmctld is not
+# installed. Not under the sanitizers: it tests the scripts and Slurm, not the code again.
+if(NOT EXSIM_SANITIZE)
+  add_test(NAME slurm_cluster
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:exsim>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 150
+                                                RESOURCE_LOCK slurm)
+endif()
