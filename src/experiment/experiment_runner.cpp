@@ -96,6 +96,18 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
   std::error_code ec;
   fs::create_directories(fs::path(out_dir) / "runs", ec);
   if (ec) throw InputError(out_dir + ": cannot create the output directory: " + ec.message());
+  if (options.shard && options.resume && fs::exists(fs::path(out_dir) / "shard.json")) {
+    // Resuming into another experiment's or another slice's directory would mix their runs.
+    const ShardManifest old = readShardManifest(out_dir);
+    if (old.experiment_hash != manifest.experiment_hash || old.index != manifest.index ||
+        old.count != manifest.count) {
+      throw InputError(out_dir + "/shard.json: --resume: this directory holds shard " +
+                       std::to_string(old.index) + "/" + std::to_string(old.count) +
+                       " of experiment " + old.experiment_hash + ", not shard " +
+                       std::to_string(manifest.index) + "/" + std::to_string(manifest.count) +
+                       " of experiment " + manifest.experiment_hash);
+    }
+  }
   if (options.shard) writeShardManifest(out_dir, manifest);
 
   std::vector<ExperimentRecord> records(runs.size());
@@ -162,9 +174,11 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
         result.seed = rec.run.seed;
         result.has_seed = true;
         writeRunDirectory(rec.dir, result, spec.config);
-        result.trajectory.clear();  // on disk now; keep memory flat over thousands of runs
-        result.timeline.clear();
-        result.events.clear();
+        // On disk now: free them (clear() would keep their capacity, tens of kB a run), so that
+        // memory stays flat over thousands of runs.
+        decltype(result.trajectory)().swap(result.trajectory);
+        decltype(result.timeline)().swap(result.timeline);
+        decltype(result.events)().swap(result.events);
         rec.result = std::move(result);
         release(rec.run.map_index);
       } catch (...) {

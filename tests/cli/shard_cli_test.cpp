@@ -150,6 +150,11 @@ TEST_F(ShardCli, IncompleteOrMixedShardsFailNamingTheRuns) {
   EXPECT_EQ(mixed.code, 2);
   EXPECT_NE(mixed.err.find("shards of different experiments"), std::string::npos) << mixed.err;
 
+  // Resuming a shard directory as another slice is refused.
+  const CliRun wrong = bench("--jobs 1 --shard 0/2 --resume --out '" + dir_.file("s1") + "'");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("holds shard 1/2"), std::string::npos) << wrong.err;
+
   // Not a shard, a bad --shard.
   EXPECT_EQ(exsim(dir_, "merge '" + dir_.file("m6") + "' '" + dir_.file("nope") + "'").code, 2);
   const CliRun bad = bench("--shard 2/2 --out '" + dir_.file("b") + "'");
@@ -177,6 +182,10 @@ long peakRssKb(const std::vector<std::string>& args) {
 }
 
 TEST_F(ShardCli, PeakMemoryStaysFlatAsTheCollectionGrows) {
+#ifdef EXSIM_SANITIZED
+  // ASan keeps freed memory in quarantine, so a dropped world still counts in the RSS.
+  GTEST_SKIP() << "peak RSS is not meaningful under AddressSanitizer";
+#endif
   // simple at 2 cm: 500 x 400 cells, about 2 MB a world; 48 worlds held at once would add
   // about 100 MB over 6.
   auto collection = [&](int maps) {
