@@ -13,6 +13,8 @@ set -euo pipefail
 
 exsim=${1:?usage: slurm_cluster_test.sh EXSIM_BIN SOURCE_DIR}
 src=${2:?usage: slurm_cluster_test.sh EXSIM_BIN SOURCE_DIR}
+# The daemons live in sbin, which a user's PATH may lack.
+PATH="$PATH:/usr/sbin:/sbin"
 if ! command -v slurmctld >/dev/null 2>&1; then
   echo "SKIP: slurmctld is not installed (scripts/install-deps.sh installs slurm-wlm and munge)"
   exit 77
