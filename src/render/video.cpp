@@ -21,6 +21,7 @@
 #include "experiment/run_output.h"
 #include "grid/bundled_maps.h"
 #include "grid/error.h"
+#include "grid/map_generators.h"
 #include "render/cairo_draw.h"
 #include "sim/simulation.h"
 #include "strategy/strategy.h"
@@ -76,7 +77,8 @@ std::string capture(const std::vector<std::string>& argv, int* status) {
 std::shared_ptr<const World> replayWorld(const std::string& run_dir, const RunSpec& rs,
                                          const std::string& override_map) {
   if (!override_map.empty()) return loadWorld(override_map, rs.config.map);
-  if (findBundledMap(rs.map) || fs::exists(rs.map)) return loadWorld(rs.map, rs.config.map);
+  if (findBundledMap(rs.map) || parseGeneratedMapName(rs.map) || fs::exists(rs.map))
+    return loadWorld(rs.map, rs.config.map);
   const fs::path experiment =
       fs::path(run_dir).lexically_normal().parent_path().parent_path() / "experiment.yaml";
   if (fs::exists(experiment)) {
