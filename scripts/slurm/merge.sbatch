@@ -2,6 +2,8 @@
 # The job after a sharded bench (submit.sh submits it with --dependency=afterok on the array):
 # merges OUT/shards/* into OUT and writes OUT/report.md.
 #   sbatch --dependency=afterok:ARRAY_JOB merge.sbatch OUT
+# EXSIM_REPORT_ARGS is added to `exsim report` (e.g. --no-figures: the report draws two
+# figure files per map, which takes a while for a collection of thousands).
 #SBATCH --job-name=exsim-merge
 #SBATCH --cpus-per-task=1
 set -euo pipefail
@@ -18,4 +20,5 @@ if [ ${#shards[@]} -eq 0 ]; then
 fi
 # The report draws the figures; the merge need not draw them first.
 "$exsim" merge "$out" "${shards[@]}" --no-figures
-"$exsim" report "$out"
+# shellcheck disable=SC2086  # EXSIM_REPORT_ARGS is a list of words
+"$exsim" report "$out" ${EXSIM_REPORT_ARGS:-}
