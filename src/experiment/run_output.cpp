@@ -1,5 +1,6 @@
 #include "experiment/run_output.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -157,6 +158,132 @@ RunSpec readRunSpec(const std::string& run_dir) {
     throw InputError(path + ": missing or mistyped field: " + e.what());
   }
   return spec;
+}
+
+namespace {
+
+// A CSV file's rows after the header, each with the line number (from 1) it came from.
+struct CsvRow {
+  std::size_t line = 0;
+  std::vector<std::string> cells;
+};
+
+std::vector<CsvRow> readCsv(const std::string& path) {
+  std::vector<CsvRow> rows;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // a file saved with CRLF
+    CsvRow row;
+    row.line = ++line_no;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) row.cells.push_back(c);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Cell 'k' of a row as a number; an InputError naming the file, line and column otherwise
+// (std::stod would throw std::invalid_argument out of exsim report).
+double csvDouble(const std::string& path, const CsvRow& row, std::size_t k) {
+  const std::string& c = row.cells[k];
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+  if (ec != std::errc() || end != c.data() + c.size() || c.empty()) {
+    throw InputError(path + ":" + std::to_string(row.line) + ": column " + std::to_string(k + 1) +
+                     ": expected a number, got '" + c + "'");
+  }
+  return v;
+}
+
+std::size_t csvCount(const std::string& path, const CsvRow& row, std::size_t k) {
+  const std::string& c = row.cells[k];
+  std::size_t v = 0;
+  const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+  if (ec != std::errc() || end != c.data() + c.size() || c.empty()) {
+    throw InputError(path + ":" + std::to_string(row.line) + ": column " + std::to_string(k + 1) +
+                     ": expected a whole number >= 0, got '" + c + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+RunResult readRunResult(const std::string& run_dir, bool with_series) {
+  const std::string path = run_dir + "/run.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  RunResult r;
+  try {
+    nlohmann::json j;
+    in >> j;
+    r.map = j.at("map").get<std::string>();
+    r.strategy = j.at("strategy").get<std::string>();
+    r.has_seed = !j.at("seed").is_null();
+    if (r.has_seed) r.seed = j.at("seed").get<std::uint64_t>();
+    r.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(),
+               j.at("start").at("theta").get<double>()};
+    const std::string status = j.at("status").get<std::string>();
+    for (RunStatus s : {RunStatus::Running, RunStatus::Complete, RunStatus::Timeout,
+                        RunStatus::Stuck, RunStatus::Finished}) {
+      if (status == runStatusName(s)) r.status = s;
+    }
+    RunMetrics& m = r.metrics;
+    m.path_length_m = j.at("path_length_m").get<double>();
+    m.exploration_time_s = j.at("exploration_time_s").get<double>();
+    m.explored_area_m2 = j.at("explored_area_m2").get<double>();
+    m.coverage = j.at("coverage").get<double>();
+    m.swept_coverage = j.value("swept_coverage", m.coverage);
+    m.stops = j.at("stops").get<int>();
+    m.replans = j.at("replans").get<int>();
+    for (int i = 0; i < kReplanReasonCount; ++i) {
+      m.replans_by_reason[i] =
+          j.at("replans_by_reason").value(replanReasonName(static_cast<ReplanReason>(i)), 0);
+    }
+    m.fallbacks = j.at("fallbacks").get<int>();
+    m.contacts = j.at("contacts").get<int>();
+    m.holds = j.value("holds", 0);
+    m.time_held_s = j.value("time_held_s", 0.0);
+    m.time_stopped_s = j.at("time_stopped_s").get<double>();
+    m.time_driving_s = j.at("time_driving_s").get<double>();
+    m.time_turning_s = j.at("time_turning_s").get<double>();
+    m.max_wheel_speed_mps = j.value("max_wheel_speed_mps", 0.0);
+    m.beams = j.value("beams", std::int64_t{0});
+    m.planning_cells_settled = j.value("planning_cells_settled", std::int64_t{0});
+    m.planning_wall_s = j.at("planning_wall_s").get<double>();
+    m.wall_s = j.at("wall_s").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not a complete run.json: " + e.what());
+  }
+  if (with_series) {
+    const std::string timeline = run_dir + "/timeline.csv";
+    for (const CsvRow& row : readCsv(timeline)) {
+      if (row.cells.size() < 5) continue;
+      const auto num = [&](std::size_t k) { return csvDouble(timeline, row, k); };
+      TimelineSample t{num(0), num(1), num(2), num(3), csvCount(timeline, row, 4)};
+      t.swept_coverage = row.cells.size() > 5 ? num(5) : t.coverage;
+      r.timeline.push_back(t);
+    }
+    const std::string trajectory = run_dir + "/trajectory.csv";
+    for (const CsvRow& row : readCsv(trajectory)) {
+      if (row.cells.size() < 7) continue;
+      const auto num = [&](std::size_t k) { return csvDouble(trajectory, row, k); };
+      TrajectorySample s;
+      s.t = num(0);
+      s.pose = {num(1), num(2), num(3)};
+      s.v_left = num(4);
+      s.v_right = num(5);
+      const std::string& mode = row.cells[6];
+      s.mode = mode == "driving"   ? RobotMode::Driving
+               : mode == "turning" ? RobotMode::Turning
+                                   : RobotMode::Stopped;
+      r.trajectory.push_back(s);
+    }
+  }
+  return r;
 }
 
 }  // namespace exsim
