@@ -12,8 +12,7 @@ Pose2 startForSeed(const World& world, const SimConfig& config, std::uint64_t se
 
 RunResult runExploration(std::shared_ptr<const World> world, const SimConfig& config,
                          const std::string& strategy_id, Pose2 start, RecordOptions record) {
-  Simulation sim(std::move(world), config, makeStrategy(strategy_id, config), start,
-                 record);
+  Simulation sim(std::move(world), config, makeStrategy(strategy_id, config), start, record);
   return sim.run();
 }
 

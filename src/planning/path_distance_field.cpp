@@ -90,9 +90,9 @@ std::uint32_t PathDistanceField::scaledDistance(Cell c, std::uint32_t within) {
 double PathDistanceField::distanceM(Cell c, double within_m) {
   const double res = map_ != nullptr ? map_->geometry().resolution : 1.0;
   const double w = within_m / res * kStepCostPerCell;
-  const std::uint32_t within =
-      w >= static_cast<double>(kMaxScaledDistance) ? kMaxScaledDistance
-                                                   : static_cast<std::uint32_t>(std::max(0.0, w));
+  const std::uint32_t within = w >= static_cast<double>(kMaxScaledDistance)
+                                   ? kMaxScaledDistance
+                                   : static_cast<std::uint32_t>(std::max(0.0, w));
   const std::uint32_t own = scaledDistance(c, within);
   if (own != kUnreachedDistance) return own / kStepCostPerCell * res;
   // Not a cell to stand on (a frontier cell, say): from the nearest traversable neighbour.

@@ -5,8 +5,8 @@
 // square metres of new area against metres of driving.
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <limits>
+#include <vector>
 
 #include "strategy/baseline_selectors.h"
 
@@ -26,7 +26,8 @@ class CostUtilitySelector final : public GoalSelector {
     std::vector<Candidate> candidates;
     for (const FrontierRegionInfo& r : context.frontierRegions()) {
       const double u = context.informationGain(r.nearest_cell);
-      candidates.push_back({r.nearest_cell, u, u - beta_ * context.euclideanDistance(r.nearest_cell)});
+      candidates.push_back(
+          {r.nearest_cell, u, u - beta_ * context.euclideanDistance(r.nearest_cell)});
     }
     // Best bound first: a path is never shorter than the straight line (see info-gain).
     std::stable_sort(candidates.begin(), candidates.end(),

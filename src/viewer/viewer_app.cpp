@@ -164,8 +164,8 @@ class ViewerApp {
         pacer_(1.0 / o.config.scanner.beamRate()) {
     RecordOptions record;
     record.trajectory = !o.out_dir.empty();
-    sim_ = std::make_unique<Simulation>(
-        o.world, o.config, makeStrategy(o.strategy, o.config), o.start, record);
+    sim_ = std::make_unique<Simulation>(o.world, o.config, makeStrategy(o.strategy, o.config),
+                                        o.start, record);
     manual_ = sim_->strategy().manual();
     if (!o.script.empty()) player_.emplace(o.script);
     speed_ = static_cast<float>(std::clamp(o.speed, 1.0, 1000.0));

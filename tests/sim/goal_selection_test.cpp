@@ -105,8 +105,7 @@ TEST(GoalSelection, NearestEuclidGoesBehindTheWallClosestDoesNot) {
 // behind a wall to the west, through a door at its south end (~5 m of path): info-gain takes
 // the room when distance is cheap and the closet when it is not.
 KnowledgeMap closetAndRoom() {
-  return knownMap(12.0, 6.0, {{6.9, 2.7, 7.5, 3.3}, {0.0, 1.0, 2.5, 5.0}},
-                  {{4.0, 1.0, 4.1, 6.0}});
+  return knownMap(12.0, 6.0, {{6.9, 2.7, 7.5, 3.3}, {0.0, 1.0, 2.5, 5.0}}, {{4.0, 1.0, 4.1, 6.0}});
 }
 
 TEST(GoalSelection, InfoGainPicksTheRoomForSmallLambdaAndTheClosetForLarge) {
