@@ -9,7 +9,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
   clang-format
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
 )
+# Optional, not installed here: python3-matplotlib draws the bar plot of
+# examples/python/compare_selectors.py (the example says so when it is missing).
 
 missing=()
 for p in "${packages[@]}"; do
