@@ -369,25 +369,31 @@ PYBIND11_MODULE(_exsim, m) {
   });
 
   pyb::class_<PyMap>(m, "Map")
-      .def_property_readonly("name", [](const PyMap& p) { return p.world->name; })
-      .def_property_readonly("source", [](const PyMap& p) { return p.world->source; })
+      .def_property_readonly("name", [](const PyMap& p) { return p.world->name; },
+                             "The name runs report (bundled name, file stem, or KIND-seedN).")
+      .def_property_readonly("source", [](const PyMap& p) { return p.world->source; },
+                             "Where the map came from.")
       .def_property_readonly("resolution",
-                             [](const PyMap& p) { return p.world->truth.geometry().resolution; })
+                             [](const PyMap& p) { return p.world->truth.geometry().resolution; },
+                             "Cell side in m.")
       .def_property_readonly("origin",
                              [](const PyMap& p) {
                                const auto& g = p.world->truth.geometry();
                                return pyb::make_tuple(g.origin_x, g.origin_y);
-                             })
+                             },
+                             "World (x, y) in m of the lower-left corner of cell (0, 0).")
       .def_property_readonly("size_m",
                              [](const PyMap& p) {
                                const auto& g = p.world->truth.geometry();
                                return pyb::make_tuple(g.widthM(), g.heightM());
-                             })
+                             },
+                             "(width, height) in m.")
       .def_property_readonly("shape",
                              [](const PyMap& p) {
                                const auto& g = p.world->truth.geometry();
                                return pyb::make_tuple(g.height, g.width);
-                             })
+                             },
+                             "(H, W): rows and columns of the truth array.")
       .def_property_readonly("truth",
                              [](pyb::object self) {
                                const PyMap& p = self.cast<const PyMap&>();
@@ -401,23 +407,31 @@ PYBIND11_MODULE(_exsim, m) {
                                    self);
                                a.attr("setflags")(pyb::arg("write") = false);
                                return a;
-                             })
+                             },
+                             "Read-only H x W uint8 view of the ground truth: 1 free, 2 occupied. "
+                             "Row 0 is at the bottom (lowest y), as in the C++ grid: truth[j, i] "
+                             "is cell (i, j); numpy.flipud() shows it the usual way up.")
       .def("save",
            [](const PyMap& p, const std::string& prefix) {
              RawMap raw;
              raw.cells = p.world->truth;
              raw.geometry = raw.cells.geometry();
              saveRosMap(prefix, raw);
-           })
+           },
+           pyb::arg("prefix"), "Writes PREFIX.yaml + PREFIX.pgm (ROS map_server form).")
       .def("world_to_cell",
            [](const PyMap& p, double x, double y) {
              const Cell c = p.world->truth.geometry().toCell(x, y);
              return pyb::make_tuple(c.x, c.y);
-           })
-      .def("cell_to_world", [](const PyMap& p, int i, int j) {
-        const Vec2 c = p.world->truth.geometry().cellCenter({i, j});
-        return pyb::make_tuple(c.x, c.y);
-      });
+           },
+           pyb::arg("x"), pyb::arg("y"), "The cell (i, j) holding world point (x, y) in m.")
+      .def(
+          "cell_to_world",
+          [](const PyMap& p, int i, int j) {
+            const Vec2 c = p.world->truth.geometry().cellCenter({i, j});
+            return pyb::make_tuple(c.x, c.y);
+          },
+          pyb::arg("i"), pyb::arg("j"), "The centre (x, y) in m of cell (i, j).");
 
   m.def("load_map", [](const std::string& name, double resolution_m, const std::string& unknown_as) {
     SimConfig config;
@@ -527,7 +541,7 @@ PYBIND11_MODULE(_exsim, m) {
                            std::move(factory));
   });
 
-  pyb::class_<PySim>(m, "Simulation")
+  pyb::class_<PySim>(m, "Simulation", "The C++ half of exsim.Simulation (use that).")
       .def(pyb::init<pyb::handle, pyb::object, pyb::object, pyb::handle, const std::string&,
                      const std::vector<std::string>&, bool, bool>())
       .def("step", &PySim::step)

@@ -118,8 +118,9 @@ def test_closest_by_path_distance_matches_ssrg():
     cell with the smallest path distance (its nearest traversable neighbour's distance plus
     that one step), and the simulation plans to the first neighbour of it popped. The two
     can differ on ties and by that last step (1 or sqrt 2 cells), so goals may differ by a
-    cell; what must match: the first goal within two cells, and over the whole run path
-    length and exploration time within 10 %, the same status.
+    cell. What must match: the first goal within one cell, and over the whole run the same
+    status and path length and exploration time within 2 % (measured: identical runs on
+    these seeds at 5 cm; at 1 cm within 0.8 % on seeds 1-5).
     """
     for seed in (1, 2, 5):
         a = exsim.Simulation("simple", "py-closest", seed=seed, set=FAST)
@@ -128,12 +129,12 @@ def test_closest_by_path_distance_matches_ssrg():
             while s.goal is None and not s.done:
                 s.step(1)
         ga, gb = a.goal, b.goal
-        assert max(abs(ga[0] - gb[0]), abs(ga[1] - gb[1])) <= 2, (seed, ga, gb)
+        assert max(abs(ga[0] - gb[0]), abs(ga[1] - gb[1])) <= 1, (seed, ga, gb)
         ra, rb = a.run(), b.run()
         assert ra == rb == "complete"
         ma, mb = a.result(), b.result()
-        assert ma["path_length_m"] == pytest.approx(mb["path_length_m"], rel=0.10), seed
-        assert ma["exploration_time_s"] == pytest.approx(mb["exploration_time_s"], rel=0.10), seed
+        assert ma["path_length_m"] == pytest.approx(mb["path_length_m"], rel=0.02), seed
+        assert ma["exploration_time_s"] == pytest.approx(mb["exploration_time_s"], rel=0.02), seed
 
 
 def test_raising_selector_gives_a_clean_error():
