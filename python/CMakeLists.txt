@@ -32,13 +32,19 @@ endforeach()
 add_custom_target(exsim_python_files ALL DEPENDS ${copied})
 add_dependencies(exsim_python exsim_python_files)
 
-# cmake --install puts the package into the interpreter's site-packages (purelib of
-# Python_EXECUTABLE, e.g. /usr/local/lib/python3/dist-packages on Debian), or under
-# EXSIM_PYTHON_INSTALL_DIR if given.
+# cmake --install puts the package where the interpreter looks for it: on Debian
+# <prefix>/lib/python3.X/dist-packages (/usr/local by default, on /usr/bin/python3's path),
+# elsewhere .../site-packages; -DEXSIM_PYTHON_INSTALL_DIR=... (relative to the prefix, or
+# absolute) overrides it.
 if(NOT DEFINED EXSIM_PYTHON_INSTALL_DIR)
-  execute_process(
-    COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('purelib', 'posix_local' if 'posix_local' in sysconfig.get_scheme_names() else 'posix_prefix'))"
-    OUTPUT_VARIABLE EXSIM_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('purelib'))"
+                  OUTPUT_VARIABLE purelib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(purelib MATCHES "dist-packages")
+    set(site dist-packages)
+  else()
+    set(site site-packages)
+  endif()
+  set(EXSIM_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/${site})
 endif()
 install(TARGETS exsim_python LIBRARY DESTINATION ${EXSIM_PYTHON_INSTALL_DIR}/exsim)
 install(FILES ${exsim_python_sources} DESTINATION ${EXSIM_PYTHON_INSTALL_DIR}/exsim)

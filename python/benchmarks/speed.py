@@ -10,8 +10,8 @@
 
 Runs are interleaved and repeated; the medians of the ratios are printed. 'sim wall' is the
 run's own wall_s (time spent in the simulation's steps, the Python selector included);
-'cpu' is the CPU time of the whole call (for Python the calling thread's, which runs the
-simulation; for the CLI the child process's), which a machine shared with other jobs
+'cpu' is the CPU time of the whole call (for Python the process's over the call, all
+threads: world preparation uses several; for the CLI the child process's), which a machine shared with other jobs
 disturbs much less than wall time. The selector comparison runs on a Map loaded once; the
 CLI comparison loads the map by name in both.
 """
@@ -55,11 +55,11 @@ def main():
 
     for seed in (int(s) for s in a.seeds.split(",")):
         for rep in range(a.reps):
-            t0 = time.thread_time()
+            t0 = time.process_time()
             py = exsim.run(world, "py-nearest-euclid", seed=seed)
-            t1 = time.thread_time()
+            t1 = time.process_time()
             cpp = exsim.run(world, "nearest-euclid", seed=seed)
-            t2 = time.thread_time()
+            t2 = time.process_time()
             assert py["path_length_m"] == cpp["path_length_m"], "not the same run"
             sel.append((py["wall_s"] / cpp["wall_s"], (t1 - t0) / (t2 - t1)))
 
@@ -68,9 +68,9 @@ def main():
                                 str(seed)], capture_output=True, text=True, check=True)
             cpu_cli = child_cpu() - c0
             c = json.loads(r.stdout)
-            t0 = time.thread_time()
+            t0 = time.process_time()
             p = exsim.run(a.map, "ssrg", seed=seed)
-            cpu_py = time.thread_time() - t0
+            cpu_py = time.process_time() - t0
             assert p["path_length_m"] == c["path_length_m"]
             call.append((p["wall_s"] / c["wall_s"], cpu_py / cpu_cli))
             print(f"seed {seed} rep {rep}: python/C++ selector: sim wall {sel[-1][0]:.3f}, "
