@@ -6,8 +6,13 @@ if(NOT DEFINED Python_EXECUTABLE)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 set(PYBIND11_FINDPYTHON ON)
-find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
-find_package(pybind11 CONFIG REQUIRED)
+find_package(Python COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "exsim: ${Python_EXECUTABLE} with its headers or pybind11 not found, the Python "
+                 "module is skipped (scripts/install-deps.sh installs them)")
+  return()
+endif()
 
 set(EXSIM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/exsim)
 

@@ -101,6 +101,19 @@ pyb::array_t<double> trajectoryArray(const std::vector<TrajectorySample>& t) {
   return a;
 }
 
+// Steps 'sim' while 'more' says so, with the GIL released; every few thousand ticks it takes
+// the GIL back to let Ctrl-C (or any pending signal handler) interrupt the run.
+template <class More>
+void stepReleased(Simulation& sim, More more) {
+  pyb::gil_scoped_release release;
+  for (std::int64_t k = 1; more() && sim.step(); ++k) {
+    if ((k & 4095) == 0) {
+      pyb::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
+    }
+  }
+}
+
 /// exsim.Simulation's C++ half.
 class PySim {
  public:
@@ -128,57 +141,35 @@ class PySim {
   }
 
   bool step(long long n) {
-    check();
-    {
-      pyb::gil_scoped_release release;
-      try {
-        for (long long k = 0; k < n && sim_->step(); ++k) {
-        }
-      } catch (...) {
-        failed_ = true;
-        throw;
-      }
-    }
-    afterSteps();
-    return !done();
+    long long k = 0;
+    return stepWhile([&] { return k++ < n; });
   }
 
   bool runUntil(std::optional<double> until_s) {
-    check();
-    {
-      pyb::gil_scoped_release release;
-      try {
-        if (until_s) {
-          while (sim_->time() + 1e-12 < *until_s && sim_->step()) {
-          }
-        } else {
-          while (sim_->step()) {
-          }
-        }
-      } catch (...) {
-        failed_ = true;
-        throw;
-      }
-    }
-    afterSteps();
-    return !done();
+    return stepWhile([&] { return !until_s || sim_->time() + 1e-12 < *until_s; });
   }
 
   // Steps until the caller's goal is no longer pending or followed, or at most 'max_ticks'.
   bool stepGoal(long long max_ticks) {
-    check();
     needCaller("step_goal");
-    {
-      pyb::gil_scoped_release release;
-      try {
-        for (long long k = 0; k < max_ticks && sim_->step(); ++k) {
-          const CallerGoalStatus s = caller_->goalStatus();
-          if (s != CallerGoalStatus::Pending && s != CallerGoalStatus::Following) break;
-        }
-      } catch (...) {
-        failed_ = true;
-        throw;
-      }
+    long long k = 0;
+    return stepWhile([&] {
+      const CallerGoalStatus s = caller_->goalStatus();
+      return k++ < max_ticks && (k == 1 || s == CallerGoalStatus::Pending ||
+                                 s == CallerGoalStatus::Following);
+    });
+  }
+
+  template <class More>
+  bool stepWhile(More more) {
+    check();
+    try {
+      stepReleased(*sim_, more);
+    } catch (const pyb::error_already_set&) {
+      throw;  // interrupted between ticks: the simulation is whole, it may go on
+    } catch (...) {
+      failed_ = true;
+      throw;
     }
     afterSteps();
     return !done();
@@ -494,13 +485,8 @@ PYBIND11_MODULE(_exsim, m) {
     RecordOptions record;
     record.trajectory = !out.empty();
     Simulation sim(world, config, makeStrategy(strategy, config), pose, record);
-    RunResult result;
-    {
-      pyb::gil_scoped_release release;
-      while (sim.step()) {
-      }
-      result = sim.result();
-    }
+    stepReleased(sim, [] { return true; });
+    RunResult result = sim.result();
     result.has_seed = start.is_none();
     result.seed = s;
     if (!out.empty()) writeRunDirectory(out, result, config);

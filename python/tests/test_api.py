@@ -127,3 +127,26 @@ def test_help_is_not_empty():
         text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
         assert len(text) > 200, obj
     assert "row 0" in exsim.Map.__doc__ and "bottom" in exsim.Map.__doc__
+
+
+def test_run_releases_the_gil():
+    """While exsim.run steps in one thread, Python code runs in another."""
+    import threading
+    import time
+
+    done = threading.Event()
+    result = {}
+
+    def work():
+        result["r"] = exsim.run("simple", "ssrg", seed=1)  # 1 cm: a few tenths of a second
+        done.set()
+
+    t = threading.Thread(target=work)
+    ticks = 0
+    t.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    assert result["r"]["status"] == "complete"
+    assert ticks >= 20, ticks
