@@ -64,8 +64,8 @@ if(EXSIM_BUILD_TESTS)
                     OUTPUT_VARIABLE libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
                     OUTPUT_VARIABLE libubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND py_env "LD_PRELOAD=${libasan}:${libubsan}" "ASAN_OPTIONS=detect_leaks=0"
-                "EXSIM_SANITIZED=1")
+    list(APPEND py_env "LD_PRELOAD=${libasan}:${libubsan}"
+                "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   add_test(NAME python_tests
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
