@@ -42,7 +42,7 @@ def main():
               f" reward {reward:6.2f} m^2  t = {info['time_s']:6.1f} s")
         if terminated or truncated:
             break
-    print(f"{info['status']}: {total:.1f} m^2 explored in {info['time_s']:.1f} s, "
+    print(f"{info['status']}: {total:.1f} m^2 newly known after the initial scan, in {info['time_s']:.1f} s, "
           f"path {info['path_length_m']:.1f} m, coverage {info['coverage']:.3f}")
     if a.out:
         img = env.render()
