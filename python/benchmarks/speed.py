@@ -14,6 +14,10 @@ run's own wall_s (time spent in the simulation's steps, the Python selector incl
 threads: world preparation uses several; for the CLI the child process's), which a machine shared with other jobs
 disturbs much less than wall time. The selector comparison runs on a Map loaded once; the
 CLI comparison loads the map by name in both.
+
+Measured on a shared 2-core machine (office-cluttered at 1 cm, seeds 1-2, 2-3 reps each):
+Python/C++ selector median 1.01-1.05 (sim wall and CPU); exsim.run/CLI sim wall median
+0.94-1.05 across three sessions (the same library loop; the spread is the machine's load).
 """
 import argparse
 import json
