@@ -10,7 +10,10 @@ packages=(
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
   clang-format
   slurm-wlm munge
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
 )
+# Optional, not installed here: python3-matplotlib draws the bar plot of
+# examples/python/compare_selectors.py (the example says so when it is missing).
 
 missing=()
 for p in "${packages[@]}"; do
