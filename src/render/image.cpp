@@ -27,11 +27,13 @@ void writePng(const std::string& path, const RgbImage& image) {
     throw InputError(path + ": failed to write PNG");
   }
   png_init_io(png, f);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()), static_cast<png_uint_32>(image.height()), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()),
+               static_cast<png_uint_32>(image.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < image.height(); ++y) {
-    png_write_row(png, reinterpret_cast<png_const_bytep>(&image.pixels()[static_cast<std::size_t>(y) * image.width()]));
+    png_write_row(png, reinterpret_cast<png_const_bytep>(
+                           &image.pixels()[static_cast<std::size_t>(y) * image.width()]));
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
@@ -58,7 +60,9 @@ RgbImage drawStateGrid(const Grid<CellState>& grid, int max_side, double* cells_
       std::uint8_t& b = best[static_cast<std::size_t>(py) * w + px];
       if (rank > b) {
         b = rank;
-        img.at(px, py) = s == CellState::Occupied ? Rgb{0, 0, 0} : s == CellState::Free ? Rgb{255, 255, 255} : Rgb{160, 160, 160};
+        img.at(px, py) = s == CellState::Occupied ? Rgb{0, 0, 0}
+                         : s == CellState::Free   ? Rgb{255, 255, 255}
+                                                  : Rgb{160, 160, 160};
       }
     }
   }

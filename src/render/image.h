@@ -40,6 +40,7 @@ void writePng(const std::string& path, const RgbImage& image);
 /// Draws a grid of CellState (truth or knowledge) scaled to fit within max_side pixels:
 /// free white, occupied black, unknown grey. Grid row 0 ends at the bottom of the image.
 /// Returns the image and sets 'cells_per_pixel' (>= 1 when the grid is larger than max_side).
-RgbImage drawStateGrid(const Grid<CellState>& grid, int max_side, double* cells_per_pixel = nullptr);
+RgbImage drawStateGrid(const Grid<CellState>& grid, int max_side,
+                       double* cells_per_pixel = nullptr);
 
 }  // namespace exsim

@@ -20,7 +20,9 @@
 #if defined(__SANITIZE_ADDRESS__)
 // fontconfig (used by Cairo's text) leaks a few hundred bytes of its configuration per
 // process, outside exsim's control; LeakSanitizer reads this hook in any binary that draws.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\n";
+}
 #endif
 
 namespace exsim {
