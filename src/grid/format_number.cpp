@@ -1,19 +1,22 @@
 #include "grid/format_number.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include <charconv>
+#include <cmath>
+#include <system_error>
 
 namespace exsim {
 
 std::string formatNumber(double v) {
   char buf[64];
-  // Try increasing precision until the text parses back to the same double.
-  for (int prec = 1; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) return buf;
-  }
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  // Whole numbers as a person writes them ("30", "3600", "10000000", not "3e+01"), up to
+  // where doubles stop holding every integer; everything else the shortest text that reads
+  // back as exactly 'v' ("0.05", "1e-07"), which std::to_chars finds without trying
+  // precisions one by one.
+  const bool whole = std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15;
+  const auto [end, ec] = whole ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                               : std::to_chars(buf, buf + sizeof buf, v);
+  if (ec != std::errc()) return "nan";
+  return std::string(buf, end);
 }
 
 }  // namespace exsim

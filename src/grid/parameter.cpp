@@ -7,17 +7,18 @@
 #include <sstream>
 
 #include "grid/error.h"
+#include "grid/format_number.h"
 
 namespace exsim {
 
 namespace {
 
-std::string prefix(const std::string& where) { return where.empty() ? std::string() : where + ": "; }
+std::string prefix(const std::string& where) {
+  return where.empty() ? std::string() : where + ": ";
+}
 
 std::string limitsText(const Parameter& p) {
-  std::ostringstream os;
-  os << "[" << p.min << ", " << p.max << "]";
-  return os.str();
+  return "[" + formatNumber(p.min) + ", " + formatNumber(p.max) + "]";
 }
 
 double parseNumber(const Parameter& p, const std::string& value, const std::string& where) {
@@ -28,9 +29,11 @@ double parseNumber(const Parameter& p, const std::string& value, const std::stri
   if (ec != std::errc() || ptr != e || value.empty()) {
     throw InputError(prefix(where) + p.key + ": expected a number, got '" + value + "'");
   }
-  if (!std::isfinite(v)) throw InputError(prefix(where) + p.key + ": expected a finite number, got '" + value + "'");
+  if (!std::isfinite(v))
+    throw InputError(prefix(where) + p.key + ": expected a finite number, got '" + value + "'");
   if (v < p.min || v > p.max) {
-    throw InputError(prefix(where) + p.key + ": " + value + " is out of range, expected a value in " + limitsText(p));
+    throw InputError(prefix(where) + p.key + ": " + value +
+                     " is out of range, expected a value in " + limitsText(p));
   }
   return v;
 }
@@ -47,12 +50,14 @@ const Parameter* findParameter(const ParameterList& params, const std::string& k
 void setParameter(const ParameterList& params, const std::string& key, const std::string& value,
                   const std::string& where) {
   const Parameter* p = findParameter(params, key);
-  if (!p) throw InputError(prefix(where) + "unknown key '" + key + "' (exsim config lists every key)");
+  if (!p)
+    throw InputError(prefix(where) + "unknown key '" + key + "' (exsim config lists every key)");
   if (auto* d = std::get_if<double*>(&p->target)) {
     **d = parseNumber(*p, value, where);
   } else if (auto* i = std::get_if<int*>(&p->target)) {
     const double v = parseNumber(*p, value, where);
-    if (v != std::floor(v)) throw InputError(prefix(where) + key + ": expected an integer, got '" + value + "'");
+    if (v != std::floor(v))
+      throw InputError(prefix(where) + key + ": expected an integer, got '" + value + "'");
     **i = static_cast<int>(v);
   } else if (auto* bl = std::get_if<bool*>(&p->target)) {
     if (value == "true" || value == "1" || value == "on" || value == "yes") {
@@ -70,24 +75,16 @@ void setParameter(const ParameterList& params, const std::string& key, const std
         ok = ok || c == value;
         all += (all.empty() ? "" : ", ") + c;
       }
-      if (!ok) throw InputError(prefix(where) + key + ": expected one of " + all + ", got '" + value + "'");
+      if (!ok)
+        throw InputError(prefix(where) + key + ": expected one of " + all + ", got '" + value +
+                         "'");
     }
     **s = value;
   }
 }
 
 std::string parameterValue(const Parameter& p) {
-  if (auto* d = std::get_if<double*>(&p.target)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", **d);
-    // Prefer the shortest text that reads back the same value.
-    for (int prec = 1; prec <= 17; ++prec) {
-      char t[64];
-      std::snprintf(t, sizeof t, "%.*g", prec, **d);
-      if (std::strtod(t, nullptr) == **d) return t;
-    }
-    return buf;
-  }
+  if (auto* d = std::get_if<double*>(&p.target)) return formatNumber(**d);
   if (auto* i = std::get_if<int*>(&p.target)) return std::to_string(**i);
   if (auto* b = std::get_if<bool*>(&p.target)) return **b ? "true" : "false";
   return *std::get<std::string*>(p.target);

@@ -154,6 +154,15 @@ TEST(ConfigCli, PrintsEveryKeyAndReadsItBack) {
   const CliRun back = runExsim("config --config " + (dir / "effective.yaml").string());
   ASSERT_EQ(back.code, 0) << back.err;
   EXPECT_EQ(back.out, r.out);
+  // Numbers as a person writes them: whole numbers in full, never "3e+01".
+  EXPECT_NE(r.out.find("max_range_m: 30  #"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time_limit_s: 3600  #"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stuck_time_s: 120  #"), std::string::npos) << r.out;
+  for (std::size_t at = r.out.find("e+"); at != std::string::npos; at = r.out.find("e+", at + 1)) {
+    const std::size_t bol = r.out.rfind('\n', at) + 1;
+    const std::size_t hash = r.out.find('#', bol);
+    EXPECT_GT(at, hash) << "exponent in a value: " << r.out.substr(bol, at - bol + 4);
+  }
   const CliRun list = runExsim("strategies");
   EXPECT_EQ(list.code, 0);
   for (const char* id : {"ssrg", "srg", "crs", "cr"})
