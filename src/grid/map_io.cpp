@@ -346,7 +346,8 @@ RawMap loadHouseExpo(const std::string& json_path, double resolution_m, std::siz
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double ("1e3300").
     throw InputError(json_path + ": JSON parse error: " + e.what());
   }
   if (!doc.is_object()) throw InputError(json_path + ": expected a JSON object with 'verts'");

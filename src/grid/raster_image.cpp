@@ -23,6 +23,10 @@ std::string readWholeFile(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open image file: " + std::strerror(errno));
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read without end.
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path + ": cannot read image: not a regular file");
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read image file");
@@ -216,6 +220,9 @@ RasterImage decodePgm(const std::string& path, const std::string& b, std::size_t
 
 // ---- PNG -------------------------------------------------------------------------------
 
+// The largest expansion of deflate: a 258-byte match in (at best) 2 bits.
+constexpr unsigned long long kMaxDeflateRatio = 1032;
+
 // Everything libpng callbacks touch lives here, reached through a pointer, so that nothing
 // in the setjmp frame changes after setjmp (longjmp would leave such locals indeterminate).
 struct PngState {
@@ -276,6 +283,20 @@ bool decodePngC(PngState& st, bool header_only) {
                   "image of %u x %u = %llu pixels exceeds the cell limit of %zu (max_cells)",
                   static_cast<unsigned>(st.width), static_cast<unsigned>(st.height),
                   static_cast<unsigned long long>(st.width) * st.height, st.max_cells);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  // Deflate expands at most 1032-fold, so a file of B bytes holds at most 1032 * B bytes of
+  // filtered rows (a filter byte, then the packed pixels, per row). A header promising more
+  // is a lie: refuse it before allocating the rows, not after reading past the data.
+  const unsigned long long file_rows_bytes =
+      (static_cast<unsigned long long>(png_get_rowbytes(png, info)) + 1) * st.height;
+  if (file_rows_bytes > kMaxDeflateRatio * st.bytes->size()) {
+    std::snprintf(st.error, sizeof st.error,
+                  "the header promises %u x %u pixels (%llu bytes of rows), more than a %zu-byte "
+                  "file can hold (truncated or corrupt)",
+                  static_cast<unsigned>(st.width), static_cast<unsigned>(st.height),
+                  file_rows_bytes, st.bytes->size());
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
