@@ -83,17 +83,35 @@ void applySettings(SimConfig& config, const std::vector<std::string>& key_values
 
 namespace {
 
+// More settings than any config has keys many times over: the sign of aliases repeating a
+// section inside itself (a "billion laughs" file), which would expand without end.
+constexpr std::size_t kMaxSettings = 10000;
+
+std::string lineOf(const std::string& where, const YAML::Node& node) {
+  return where + ":" + std::to_string(node.Mark().line + 1);
+}
+
+// A setting's name: a plain scalar, not a list or a map used as a key.
+std::string keyText(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw InputError(lineOf(where, key) + ": expected a setting name as key");
+  return key.Scalar();
+}
+
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& where,
-             std::vector<std::pair<std::string, YAML::Node>>& out) {
+             std::vector<std::pair<std::string, YAML::Node>>& out, std::size_t& visited) {
   if (!node.IsMap()) {
     throw InputError(where + ":" + std::to_string(node.Mark().line + 1) +
                      ": expected a map of settings" +
                      (prefix.empty() ? "" : " under '" + prefix + "'"));
   }
   for (const auto& kv : node) {
-    const std::string key = (prefix.empty() ? "" : prefix + ".") + kv.first.as<std::string>();
+    if (++visited > kMaxSettings) {
+      throw InputError(lineOf(where, kv.first) + ": more than " + std::to_string(kMaxSettings) +
+                       " settings (do aliases repeat a section?)");
+    }
+    const std::string key = (prefix.empty() ? "" : prefix + ".") + keyText(kv.first, where);
     if (kv.second.IsMap()) {
-      flatten(kv.second, key, where, out);
+      flatten(kv.second, key, where, out, visited);
     } else if (kv.second.IsScalar()) {
       out.emplace_back(key, kv.second);
     } else {
@@ -117,13 +135,14 @@ void loadConfigYaml(SimConfig& config, const std::string& text, const std::strin
   if (!root.IsMap()) throw InputError(where + ": expected a YAML map of settings at the top level");
   YAML::Node filtered(YAML::NodeType::Map);
   for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = keyText(kv.first, where);
     bool skip = false;
     for (const auto& ig : ignore_top) skip = skip || ig == k;
     if (!skip) filtered[k] = kv.second;
   }
   std::vector<std::pair<std::string, YAML::Node>> entries;
-  flatten(filtered, "", where, entries);
+  std::size_t visited = 0;
+  flatten(filtered, "", where, entries, visited);
   // A preset resets the scanner, so it must come before any other scanner key.
   for (const auto& [key, node] : entries) {
     if (key == "scanner.preset") applySetting(config, key, node.as<std::string>(), where);
