@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -176,19 +177,52 @@ std::string runDirName(const ExperimentRun& r) {
 
 namespace {
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
+// A CSV file's rows after the header, each with the line number (from 1) it came from.
+struct CsvRow {
+  std::size_t line = 0;
+  std::vector<std::string> cells;
+};
+
+std::vector<CsvRow> readCsv(const std::string& path) {
+  std::vector<CsvRow> rows;
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // header
+  std::size_t line_no = 1;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // a file saved with CRLF
+    CsvRow row;
+    row.line = ++line_no;
     std::stringstream ss(line);
     std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
+    while (std::getline(ss, c, ',')) row.cells.push_back(c);
+    rows.push_back(std::move(row));
   }
   return rows;
+}
+
+// Cell 'k' of a row as a number; an InputError naming the file, line and column otherwise
+// (std::stod would throw std::invalid_argument out of exsim report).
+double csvDouble(const std::string& path, const CsvRow& row, std::size_t k) {
+  const std::string& c = row.cells[k];
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+  if (ec != std::errc() || end != c.data() + c.size() || c.empty()) {
+    throw InputError(path + ":" + std::to_string(row.line) + ": column " + std::to_string(k + 1) +
+                     ": expected a number, got '" + c + "'");
+  }
+  return v;
+}
+
+std::size_t csvCount(const std::string& path, const CsvRow& row, std::size_t k) {
+  const std::string& c = row.cells[k];
+  std::size_t v = 0;
+  const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+  if (ec != std::errc() || end != c.data() + c.size() || c.empty()) {
+    throw InputError(path + ":" + std::to_string(row.line) + ": column " + std::to_string(k + 1) +
+                     ": expected a whole number >= 0, got '" + c + "'");
+  }
+  return v;
 }
 
 }  // namespace
@@ -240,22 +274,26 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     throw InputError(path + ": not a complete run.json: " + e.what());
   }
   if (with_series) {
-    for (const auto& c : readCsv(run_dir + "/timeline.csv")) {
-      if (c.size() < 5) continue;
-      TimelineSample t{std::stod(c[0]), std::stod(c[1]), std::stod(c[2]), std::stod(c[3]),
-                       static_cast<std::size_t>(std::stoull(c[4]))};
-      t.swept_coverage = c.size() > 5 ? std::stod(c[5]) : t.coverage;
+    const std::string timeline = run_dir + "/timeline.csv";
+    for (const CsvRow& row : readCsv(timeline)) {
+      if (row.cells.size() < 5) continue;
+      const auto num = [&](std::size_t k) { return csvDouble(timeline, row, k); };
+      TimelineSample t{num(0), num(1), num(2), num(3), csvCount(timeline, row, 4)};
+      t.swept_coverage = row.cells.size() > 5 ? num(5) : t.coverage;
       r.timeline.push_back(t);
     }
-    for (const auto& c : readCsv(run_dir + "/trajectory.csv")) {
-      if (c.size() < 7) continue;
+    const std::string trajectory = run_dir + "/trajectory.csv";
+    for (const CsvRow& row : readCsv(trajectory)) {
+      if (row.cells.size() < 7) continue;
+      const auto num = [&](std::size_t k) { return csvDouble(trajectory, row, k); };
       TrajectorySample s;
-      s.t = std::stod(c[0]);
-      s.pose = {std::stod(c[1]), std::stod(c[2]), std::stod(c[3])};
-      s.v_left = std::stod(c[4]);
-      s.v_right = std::stod(c[5]);
-      s.mode = c[6] == "driving"   ? RobotMode::Driving
-               : c[6] == "turning" ? RobotMode::Turning
+      s.t = num(0);
+      s.pose = {num(1), num(2), num(3)};
+      s.v_left = num(4);
+      s.v_right = num(5);
+      const std::string& mode = row.cells[6];
+      s.mode = mode == "driving"   ? RobotMode::Driving
+               : mode == "turning" ? RobotMode::Turning
                                    : RobotMode::Stopped;
       r.trajectory.push_back(s);
     }
