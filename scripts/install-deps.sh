@@ -8,7 +8,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpng-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
-  clang-format
+  clang-format clang-tidy clang libclang-rt-14-dev
 )
 
 missing=()
