@@ -18,7 +18,13 @@ std::string prefix(const std::string& where) {
 }
 
 std::string limitsText(const Parameter& p) {
-  return "[" + formatNumber(p.min) + ", " + formatNumber(p.max) + "]";
+  // Appended piece by piece: "[" + std::string&& trips GCC 12's -Wrestrict false positive.
+  std::string text = "[";
+  text += formatNumber(p.min);
+  text += ", ";
+  text += formatNumber(p.max);
+  text += "]";
+  return text;
 }
 
 double parseNumber(const Parameter& p, const std::string& value, const std::string& where) {
