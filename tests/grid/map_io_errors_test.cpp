@@ -235,11 +235,11 @@ TEST(MapErrors, CorruptPng) {
   // A header claiming 10^10 pixels is refused before the pixels are allocated.
   writeBytes(p, pngHeaderOnly(100000, 100000));
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cell limit"});
-  // Within the cell limit, but 10^8 pixels cannot come out of a 57-byte file: refused
+  // Within the cell limit, but 10^8 pixels cannot come out of a 59-byte file: refused
   // before the 100 MB of rows are allocated (a fuzzing finding).
   writeBytes(p, pngHeaderOnly(10000, 10000));
   expectInputError([&] { loadImageMap(p, 0.05); },
-                   {p, "promises 10000 x 10000 pixels", "more than a 57-byte file can hold"});
+                   {p, "promises 10000 x 10000 pixels", "more than a 59-byte file can hold"});
   // Neither may a device posing as an image (it would be read without end).
   expectInputError([&] { loadImageMap("/dev/zero", 0.05); }, {"/dev/zero", "not a regular file"});
 }
