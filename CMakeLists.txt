@@ -59,6 +59,27 @@ set(EXSIM_MAPS_DIR "${PROJECT_SOURCE_DIR}/maps")
 
 add_subdirectory(src)
 
+# cmake --install: the CLI, the module libraries, their headers under include/exsim/ and an
+# exsimConfig.cmake, so that find_package(exsim CONFIG REQUIRED) gives exsim::core (README).
+if(PROJECT_IS_TOP_LEVEL)
+  include(CMakePackageConfigHelpers)
+  # The static libraries name exsim_warnings (link options only, e.g. the sanitizers).
+  set_target_properties(exsim_warnings PROPERTIES EXPORT_NAME warnings)
+  install(TARGETS exsim_warnings EXPORT exsimTargets)
+  set(EXSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/exsim)
+  install(EXPORT exsimTargets NAMESPACE exsim:: DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/exsimConfig.cmake.in
+                                ${CMAKE_CURRENT_BINARY_DIR}/exsimConfig.cmake
+                                INSTALL_DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/exsimConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/exsimConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/exsimConfigVersion.cmake
+          DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  # The real bundled maps; an installed exsim finds them with EXSIM_MAPS_DIR.
+  install(DIRECTORY maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/exsim/maps)
+endif()
+
 if(EXSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,5 +1,7 @@
 # One static library per module, in the order data flows. A module may only link the ones
 # before it, so the dependency direction is enforced by CMake, not by convention.
+include(GNUInstallDirs)
+
 function(exsim_module name)
   cmake_parse_arguments(M "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -9,9 +11,17 @@ function(exsim_module name)
   endif()
   add_library(exsim_${name} STATIC ${sources})
   add_library(exsim::${name} ALIAS exsim_${name})
-  target_include_directories(exsim_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  # Installed, the module's headers sit in include/exsim/<module>/: users write
+  # <exsim/sim/simulation.h>, and include/exsim is on the path too so that the headers' own
+  # "grid/cell.h" includes resolve (README "Installing").
+  target_include_directories(exsim_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/exsim>)
   target_link_libraries(exsim_${name} PUBLIC ${M_DEPS} PRIVATE exsim_warnings ${M_PRIVATE_DEPS})
-  set_target_properties(exsim_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(exsim_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  install(TARGETS exsim_${name} EXPORT exsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/exsim/${name} FILES_MATCHING PATTERN "*.h")
   # PIC code may have its functions interposed by default (GCC), which keeps GCC from
   # inlining a module's own functions into each other; nothing here is meant to be replaced.
   target_compile_options(exsim_${name} PRIVATE
@@ -32,6 +42,8 @@ exsim_module(experiment DEPS exsim::sim Threads::Threads PRIVATE_DEPS yaml-cpp n
 add_library(exsim_core INTERFACE)
 add_library(exsim::core ALIAS exsim_core)
 target_link_libraries(exsim_core INTERFACE exsim::experiment)
+set_target_properties(exsim_core PROPERTIES EXPORT_NAME core)
+install(TARGETS exsim_core EXPORT exsimTargets)
 
 exsim_module(render DEPS exsim::core PRIVATE_DEPS PkgConfig::CAIRO PNG::PNG)
 
@@ -40,6 +52,7 @@ add_executable(exsim ${cli_sources})
 target_link_libraries(exsim PRIVATE exsim::core exsim::render CLI11::CLI11 nlohmann_json::nlohmann_json
                                     yaml-cpp exsim_warnings)
 target_compile_definitions(exsim PRIVATE EXSIM_VERSION="${PROJECT_VERSION}")
+install(TARGETS exsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(EXSIM_BUILD_VIEWER)
   pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)

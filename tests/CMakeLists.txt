@@ -52,3 +52,13 @@ if(TARGET exsim_viewer)
     message(STATUS "exsim: xvfb-run not found, the viewer's window tests are skipped")
   endif()
 endif()
+
+# An install into a temporary prefix, and a tiny project outside exsim built against it with
+# find_package(exsim) that runs a short simulation (tests/install/).
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 900)
