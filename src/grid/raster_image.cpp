@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "grid/error.h"
+#include "grid/format_number.h"
 
 namespace exsim {
 
@@ -35,9 +36,10 @@ std::string readWholeFile(const std::string& path) {
 
 std::string cellLimitMessage(const std::string& path, long long w, long long h,
                              std::size_t max_cells) {
+  // The product in floating point: two 10-digit header fields overflow any integer type.
   return path + ": image of " + std::to_string(w) + " x " + std::to_string(h) + " = " +
-         std::to_string(w * h) + " pixels exceeds the cell limit of " + std::to_string(max_cells) +
-         " (max_cells)";
+         formatNumber(static_cast<double>(w) * static_cast<double>(h)) +
+         " pixels exceeds the cell limit of " + std::to_string(max_cells) + " (max_cells)";
 }
 
 // ---- PGM -------------------------------------------------------------------------------
