@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -225,6 +226,40 @@ std::size_t csvCount(const std::string& path, const CsvRow& row, std::size_t k) 
   return v;
 }
 
+// A whole number of run.json as T. nlohmann converts a float to an integer type with a plain
+// cast, undefined out of range ("seed": -2.5 into a uint64_t; found by the run_csv fuzz
+// target): only integers within T's range are accepted.
+template <class T>
+T wholeNumber(const std::string& path, const nlohmann::json& v, const std::string& key) {
+  bool ok = false;
+  T out = 0;
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    ok = u <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    out = static_cast<T>(u);
+  } else if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    ok = i >= 0 ? static_cast<std::uint64_t>(i) <=
+                      static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                : std::numeric_limits<T>::is_signed &&
+                      i >= static_cast<std::int64_t>(std::numeric_limits<T>::min());
+    out = static_cast<T>(i);
+  }
+  if (!ok) {
+    throw InputError(path + ": '" + key + "': expected a whole number in [" +
+                     std::to_string(std::numeric_limits<T>::min()) + ", " +
+                     std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
+  }
+  return out;
+}
+
+// The same for an optional key: 'fallback' when absent.
+template <class T>
+T wholeNumberOr(const std::string& path, const nlohmann::json& j, const std::string& key,
+                T fallback) {
+  return j.contains(key) ? wholeNumber<T>(path, j.at(key), key) : fallback;
+}
+
 }  // namespace
 
 RunResult readRunResult(const std::string& run_dir, bool with_series) {
@@ -238,7 +273,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     r.map = j.at("map").get<std::string>();
     r.strategy = j.at("strategy").get<std::string>();
     r.has_seed = !j.at("seed").is_null();
-    if (r.has_seed) r.seed = j.at("seed").get<std::uint64_t>();
+    if (r.has_seed) r.seed = wholeNumber<std::uint64_t>(path, j.at("seed"), "seed");
     r.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(),
                j.at("start").at("theta").get<double>()};
     const std::string status = j.at("status").get<std::string>();
@@ -252,22 +287,22 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.explored_area_m2 = j.at("explored_area_m2").get<double>();
     m.coverage = j.at("coverage").get<double>();
     m.swept_coverage = j.value("swept_coverage", m.coverage);
-    m.stops = j.at("stops").get<int>();
-    m.replans = j.at("replans").get<int>();
+    m.stops = wholeNumber<int>(path, j.at("stops"), "stops");
+    m.replans = wholeNumber<int>(path, j.at("replans"), "replans");
     for (int i = 0; i < kReplanReasonCount; ++i) {
-      m.replans_by_reason[i] =
-          j.at("replans_by_reason").value(replanReasonName(static_cast<ReplanReason>(i)), 0);
+      m.replans_by_reason[i] = wholeNumberOr(path, j.at("replans_by_reason"),
+                                             replanReasonName(static_cast<ReplanReason>(i)), 0);
     }
-    m.fallbacks = j.at("fallbacks").get<int>();
-    m.contacts = j.at("contacts").get<int>();
-    m.holds = j.value("holds", 0);
+    m.fallbacks = wholeNumber<int>(path, j.at("fallbacks"), "fallbacks");
+    m.contacts = wholeNumber<int>(path, j.at("contacts"), "contacts");
+    m.holds = wholeNumberOr(path, j, "holds", 0);
     m.time_held_s = j.value("time_held_s", 0.0);
     m.time_stopped_s = j.at("time_stopped_s").get<double>();
     m.time_driving_s = j.at("time_driving_s").get<double>();
     m.time_turning_s = j.at("time_turning_s").get<double>();
     m.max_wheel_speed_mps = j.value("max_wheel_speed_mps", 0.0);
-    m.beams = j.value("beams", std::int64_t{0});
-    m.planning_cells_settled = j.value("planning_cells_settled", std::int64_t{0});
+    m.beams = wholeNumberOr(path, j, "beams", std::int64_t{0});
+    m.planning_cells_settled = wholeNumberOr(path, j, "planning_cells_settled", std::int64_t{0});
     m.planning_wall_s = j.at("planning_wall_s").get<double>();
     m.wall_s = j.at("wall_s").get<double>();
   } catch (const nlohmann::json::exception& e) {

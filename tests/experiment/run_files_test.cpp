@@ -21,8 +21,9 @@ const char* kRunJson = R"({"map": "simple", "strategy": "ssrg", "seed": 1,
 
 struct RunDir {
   exsim_test::TempDir dir{"exsim_run_files"};
-  RunDir(const std::string& timeline, const std::string& trajectory) {
-    std::ofstream(dir.file("run.json")) << kRunJson;
+  RunDir(const std::string& timeline, const std::string& trajectory,
+         const std::string& json = kRunJson) {
+    std::ofstream(dir.file("run.json")) << json;
     std::ofstream(dir.file("timeline.csv"))
         << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage\n"
         << timeline;
@@ -61,6 +62,27 @@ TEST(RunFiles, BadCellsNameFileLineAndColumn) {
       << e3;
   const std::string e4 = RunDir("", "0,1,2,1e999,0,0,stopped\n").error();
   EXPECT_NE(e4.find("trajectory.csv:2: column 4"), std::string::npos) << e4;
+}
+
+TEST(RunFiles, CountsInRunJsonMustBeWholeNumbersInRange) {
+  const auto withField = [](const std::string& from, const std::string& to) {
+    std::string json = kRunJson;
+    json.replace(json.find(from), from.size(), to);
+    return json;
+  };
+  // A float into an integer field was a plain cast: undefined behaviour (fuzzing).
+  const std::string e1 = RunDir("", "", withField("\"seed\": 1", "\"seed\": -2.5")).error();
+  EXPECT_NE(e1.find("run.json: 'seed': expected a whole number in [0, 18446744073709551615], got "
+                    "-2.5"),
+            std::string::npos)
+      << e1;
+  const std::string e2 = RunDir("", "", withField("\"stops\": 1", "\"stops\": 1e300")).error();
+  EXPECT_NE(e2.find("'stops': expected a whole number"), std::string::npos) << e2;
+  const std::string e3 = RunDir("", "",
+                                withField("\"replans_by_reason\": {}",
+                                          "\"replans_by_reason\": {\"goal_reached\": -1e20}"))
+                             .error();
+  EXPECT_NE(e3.find("'goal_reached': expected a whole number"), std::string::npos) << e3;
 }
 
 }  // namespace
