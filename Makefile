@@ -2,7 +2,12 @@
 JOBS ?= $(shell nproc)
 EXSIM := build/release/bin/exsim
 
-.PHONY: deps build build-asan test test-release test-asan run bench format clean
+FUZZ_S ?= 60
+# What the format and tidy checks read: every C++ file of ours.
+FORMAT_FILES = $(shell find src tests bench fuzz -name '*.cpp' -o -name '*.h')
+
+.PHONY: deps build build-asan build-fuzz test test-release test-asan test-fuzz fuzz \
+        check-format check-tidy run bench format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -15,14 +20,34 @@ build-asan: deps
 	cmake --preset asan >/dev/null
 	cmake --build --preset asan -j $(JOBS)
 
+build-fuzz: deps
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j $(JOBS)
+
 test-release: build
 	ctest --preset release
 
 test-asan: build-asan
 	ctest --preset asan
 
-# The whole suite, in the release and the sanitizer build.
-test: test-release test-asan
+# A few seconds of each fuzz target over its seeds and regression corpus (clang).
+test-fuzz: build-fuzz
+	ctest --preset fuzz
+
+# Every fuzz target for FUZZ_S seconds (default 60); see scripts/fuzz.sh.
+fuzz: build-fuzz
+	bash scripts/fuzz.sh $(FUZZ_S)
+
+# CI checks: no clang-format differences, no clang-tidy findings for the checks in .clang-tidy
+# (over src/, using the release build's compile_commands.json).
+check-format: deps
+	clang-format --dry-run --Werror $(FORMAT_FILES)
+
+check-tidy: build
+	bash scripts/check-tidy.sh build/release $(JOBS)
+
+# The whole suite: the release and the sanitizer build, the fuzz smoke, format and tidy.
+test: test-release test-asan test-fuzz check-format check-tidy
 
 # The main job: the paper's experiment on the bundled maps, with figures and a report.
 run: build
@@ -34,7 +59,7 @@ bench: build
 	./build/release/bin/exsim_bench
 
 format:
-	find src tests bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+	clang-format -i $(FORMAT_FILES)
 
 clean:
 	rm -rf build
