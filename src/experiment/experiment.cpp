@@ -40,6 +40,13 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// fs::exists without the exception: a name too long for the file system (ENAMETOOLONG) is
+// not a file, not a filesystem_error out of exsim (found by the experiment fuzz target).
+bool fileExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 std::vector<std::string> stringList(const YAML::Node& n, const std::string& path,
                                     const std::string& key) {
   if (!n.IsSequence() || n.size() == 0) {
@@ -84,9 +91,9 @@ ExperimentSpec loadExperiment(const std::string& path) {
   for (const auto& m : stringList(root["maps"], path, "maps")) {
     if (findBundledMap(m)) {
       spec.maps.push_back(m);
-    } else if (fs::exists(base / m)) {
+    } else if (fileExists(base / m)) {
       spec.maps.push_back((base / m).string());
-    } else if (fs::exists(m)) {
+    } else if (fileExists(m)) {
       spec.maps.push_back(m);
     } else {
       throw InputError(at(path, root["maps"]) + ": maps: '" + m +
@@ -127,8 +134,8 @@ ExperimentSpec loadExperiment(const std::string& path) {
   }
   if (root["operator_runs"]) {
     for (const auto& d : stringList(root["operator_runs"], path, "operator_runs")) {
-      const fs::path p = fs::exists(base / d) ? base / d : fs::path(d);
-      if (!fs::exists(p / "run.json")) {
+      const fs::path p = fileExists(base / d) ? base / d : fs::path(d);
+      if (!fileExists(p / "run.json")) {
         throw InputError(at(path, root["operator_runs"]) + ": operator_runs: '" + d +
                          "' has no run.json");
       }
