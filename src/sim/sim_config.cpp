@@ -86,6 +86,9 @@ namespace {
 // More settings than any config has keys many times over: the sign of aliases repeating a
 // section inside itself (a "billion laughs" file), which would expand without end.
 constexpr std::size_t kMaxSettings = 10000;
+// Settings nest two levels deep (scanner.preset); an alias inside the section it names
+// (a: &a {b: *a}) nests without end, and would overflow the stack first.
+constexpr int kMaxDepth = 8;
 
 std::string lineOf(const std::string& where, const YAML::Node& node) {
   return where + ":" + std::to_string(node.Mark().line + 1);
@@ -98,7 +101,13 @@ std::string keyText(const YAML::Node& key, const std::string& where) {
 }
 
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& where,
-             std::vector<std::pair<std::string, YAML::Node>>& out, std::size_t& visited) {
+             std::vector<std::pair<std::string, YAML::Node>>& out, std::size_t& visited,
+             int depth = 0) {
+  if (depth > kMaxDepth) {
+    throw InputError(lineOf(where, node) + ": settings nested more than " +
+                     std::to_string(kMaxDepth) + " levels deep under '" +
+                     prefix.substr(0, prefix.find('.')) + "' (does an alias contain itself?)");
+  }
   if (!node.IsMap()) {
     throw InputError(where + ":" + std::to_string(node.Mark().line + 1) +
                      ": expected a map of settings" +
@@ -111,7 +120,7 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
     }
     const std::string key = (prefix.empty() ? "" : prefix + ".") + keyText(kv.first, where);
     if (kv.second.IsMap()) {
-      flatten(kv.second, key, where, out, visited);
+      flatten(kv.second, key, where, out, visited, depth + 1);
     } else if (kv.second.IsScalar()) {
       out.emplace_back(key, kv.second);
     } else {

@@ -23,10 +23,12 @@ std::string loadError(const std::string& text) {
 // Nine levels of ten aliases to the level below: 10^9 settings if expanded.
 std::string aliasBomb(const std::string& leaf) {
   std::string text = "l0: &l0 " + leaf + "\n";
+  // Appended piece by piece: "x" + std::to_string(...) trips GCC 12's -Wrestrict.
   for (int level = 1; level < 9; ++level) {
-    text += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " {";
+    const std::string name = std::to_string(level), below = std::to_string(level - 1);
+    text.append("l").append(name).append(": &l").append(name).append(" {");
     for (int k = 0; k < 10; ++k) {
-      text += (k ? ", k" : "k") + std::to_string(k) + ": *l" + std::to_string(level - 1);
+      text.append(k ? ", k" : "k").append(std::to_string(k)).append(": *l").append(below);
     }
     text += "}\n";
   }
@@ -39,6 +41,14 @@ TEST(SimConfigYaml, AnAliasBombIsRefusedNotExpanded) {
     EXPECT_NE(e.find("c.yaml:"), std::string::npos) << e;
     EXPECT_NE(e.find("more than 10000 settings"), std::string::npos) << e;
   }
+}
+
+TEST(SimConfigYaml, AnAliasInsideItselfIsRefused) {
+  // Found by the config_yaml fuzz target: a stack overflow, flattening without end.
+  const std::string e = loadError("e0: &e0 {}\ne2: &e2 {k0: *e2, k1: *e0}\n");
+  EXPECT_NE(e.find("c.yaml:2: settings nested more than 8 levels deep under 'e2'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(SimConfigYaml, KeysMustBeNames) {
