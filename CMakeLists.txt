@@ -14,11 +14,13 @@ if(PROJECT_IS_TOP_LEVEL)
   option(EXSIM_VALIDATE "Expensive invariant checks every tick (for tests)" OFF)
   option(EXSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
   option(EXSIM_BUILD_PYTHON "Build the Python module 'import exsim' (pybind11, /usr/bin/python3)" ON)
+  option(EXSIM_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 else()
   set(EXSIM_BUILD_TESTS OFF)
   set(EXSIM_BUILD_BENCHMARKS OFF)
   set(EXSIM_BUILD_VIEWER OFF)
   set(EXSIM_BUILD_PYTHON OFF)
+  set(EXSIM_BUILD_FUZZERS OFF)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -28,6 +30,17 @@ target_compile_options(exsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(EXSIM_SANITIZE)
   target_compile_options(exsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
+  target_link_options(exsim_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(exsim_warnings INTERFACE EXSIM_SANITIZED=1)
+endif()
+if(EXSIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EXSIM_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Library code gets libFuzzer's coverage instrumentation without its main(); the fuzz
+  # targets link -fsanitize=fuzzer themselves (fuzz/CMakeLists.txt).
+  target_compile_options(exsim_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                  -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(exsim_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(exsim_warnings INTERFACE EXSIM_SANITIZED=1)
 endif()
@@ -48,6 +61,27 @@ set(EXSIM_MAPS_DIR "${PROJECT_SOURCE_DIR}/maps")
 
 add_subdirectory(src)
 
+# cmake --install: the CLI, the module libraries, their headers under include/exsim/ and an
+# exsimConfig.cmake, so that find_package(exsim CONFIG REQUIRED) gives exsim::core (README).
+if(PROJECT_IS_TOP_LEVEL)
+  include(CMakePackageConfigHelpers)
+  # The static libraries name exsim_warnings (link options only, e.g. the sanitizers).
+  set_target_properties(exsim_warnings PROPERTIES EXPORT_NAME warnings)
+  install(TARGETS exsim_warnings EXPORT exsimTargets)
+  set(EXSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/exsim)
+  install(EXPORT exsimTargets NAMESPACE exsim:: DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/exsimConfig.cmake.in
+                                ${CMAKE_CURRENT_BINARY_DIR}/exsimConfig.cmake
+                                INSTALL_DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/exsimConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/exsimConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/exsimConfigVersion.cmake
+          DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
+  # The real bundled maps; an installed exsim finds them with EXSIM_MAPS_DIR.
+  install(DIRECTORY maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/exsim/maps)
+endif()
+
 if(EXSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -56,6 +90,11 @@ endif()
 
 if(EXSIM_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+if(EXSIM_BUILD_FUZZERS OR EXSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 if(EXSIM_BUILD_BENCHMARKS)

@@ -8,7 +8,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpng-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
-  clang-format
+  clang-format clang-tidy clang libclang-rt-14-dev
   slurm-wlm munge
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
 )

@@ -64,6 +64,13 @@ std::uint64_t wholeNumber(const YAML::Node& n, const std::string& path, const st
   }
 }
 
+// fs::exists without the exception: a name too long for the file system (ENAMETOOLONG) is
+// not a file, not a filesystem_error out of exsim (found by the experiment fuzz target).
+bool fileExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 const char* kEntryKinds =
     "expected a map name or file, {files: GLOB} or {generate: KIND, seeds: [FIRST, LAST]}";
 
@@ -72,8 +79,8 @@ const char* kEntryKinds =
 std::string scalarMap(const YAML::Node& item, const std::string& path, const fs::path& base) {
   const std::string m = item.as<std::string>();
   if (findBundledMap(m) || parseGeneratedMapName(m)) return m;
-  if (fs::exists(base / m)) return (base / m).string();
-  if (fs::exists(m)) return m;
+  if (fileExists(base / m)) return (base / m).string();
+  if (fileExists(m)) return m;
   throw InputError(at(path, item) + ": maps: '" + m +
                    "' is neither a bundled map (exsim maps), a generated map (KIND@SEED) nor a "
                    "file");
@@ -280,8 +287,8 @@ ExperimentSpec loadExperiment(const std::string& path) {
   }
   if (root["operator_runs"]) {
     for (const auto& d : stringList(root["operator_runs"], path, "operator_runs")) {
-      const fs::path p = fs::exists(base / d) ? base / d : fs::path(d);
-      if (!fs::exists(p / "run.json")) {
+      const fs::path p = fileExists(base / d) ? base / d : fs::path(d);
+      if (!fileExists(p / "run.json")) {
         throw InputError(at(path, root["operator_runs"]) + ": operator_runs: '" + d +
                          "' has no run.json");
       }
