@@ -281,8 +281,8 @@ struct AxesPainter {
   double px0 = 0, py0 = 0, pw = 1, ph = 1;
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
 
-  double X(double x) const { return px0 + (x - x0) / (x1 - x0) * pw; }
-  double Y(double y) const { return py0 + ph - (y - y0) / (y1 - y0) * ph; }
+  double devX(double x) const { return px0 + (x - x0) / (x1 - x0) * pw; }
+  double devY(double y) const { return py0 + ph - (y - y0) / (y1 - y0) * ph; }
 
   void setColor(const PlotColor& c) const { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
   void setFont(double size, bool bold = false) const {
@@ -405,13 +405,13 @@ struct AxesPainter {
       cairo_set_dash(cr, nullptr, 0, 0);
       if (ax.xticks_.empty()) {
         for (double v : xt.pos) {
-          cairo_move_to(cr, std::round(X(v)) + 0.5, py0);
-          cairo_line_to(cr, std::round(X(v)) + 0.5, py0 + ph);
+          cairo_move_to(cr, std::round(devX(v)) + 0.5, py0);
+          cairo_line_to(cr, std::round(devX(v)) + 0.5, py0 + ph);
         }
       }
       for (double v : yt.pos) {
-        cairo_move_to(cr, px0, std::round(Y(v)) + 0.5);
-        cairo_line_to(cr, px0 + pw, std::round(Y(v)) + 0.5);
+        cairo_move_to(cr, px0, std::round(devY(v)) + 0.5);
+        cairo_line_to(cr, px0 + pw, std::round(devY(v)) + 0.5);
       }
       cairo_stroke(cr);
     }
@@ -425,7 +425,7 @@ struct AxesPainter {
     cairo_font_extents_t fe;
     cairo_font_extents(cr, &fe);
     for (std::size_t i = 0; i < xt.pos.size(); ++i) {
-      const double x = X(xt.pos[i]);
+      const double x = devX(xt.pos[i]);
       cairo_move_to(cr, x, py0 + ph);
       cairo_line_to(cr, x, py0 + ph + tick_len);
       cairo_stroke(cr);
@@ -433,7 +433,7 @@ struct AxesPainter {
       cairo_show_text(cr, xt.labels[i].c_str());
     }
     for (std::size_t i = 0; i < yt.pos.size(); ++i) {
-      const double y = Y(yt.pos[i]);
+      const double y = devY(yt.pos[i]);
       cairo_move_to(cr, px0, y);
       cairo_line_to(cr, px0 - tick_len, y);
       cairo_stroke(cr);
@@ -529,9 +529,9 @@ struct AxesPainter {
           continue;
         }
         if (pen) {
-          cairo_line_to(cr, X(l->x[i]), Y(l->y[i]));
+          cairo_line_to(cr, devX(l->x[i]), devY(l->y[i]));
         } else {
-          cairo_move_to(cr, X(l->x[i]), Y(l->y[i]));
+          cairo_move_to(cr, devX(l->x[i]), devY(l->y[i]));
         }
         pen = true;
       }
@@ -540,7 +540,7 @@ struct AxesPainter {
     } else if (const auto* s = std::get_if<Axes::Scatter>(&item)) {
       for (std::size_t i = 0; i < std::min(s->x.size(), s->y.size()); ++i) {
         if (std::isfinite(s->x[i]) && std::isfinite(s->y[i]))
-          marker(X(s->x[i]), Y(s->y[i]), s->style);
+          marker(devX(s->x[i]), devY(s->y[i]), s->style);
       }
     } else if (const auto* b = std::get_if<Axes::Band>(&item)) {
       const std::size_t n = std::min({b->x.size(), b->lo.size(), b->hi.size()});
@@ -551,9 +551,9 @@ struct AxesPainter {
                std::isfinite(b->hi[j]))
           ++j;
         if (j > i + 1) {
-          cairo_move_to(cr, X(b->x[i]), Y(b->hi[i]));
-          for (std::size_t k = i + 1; k < j; ++k) cairo_line_to(cr, X(b->x[k]), Y(b->hi[k]));
-          for (std::size_t k = j; k-- > i;) cairo_line_to(cr, X(b->x[k]), Y(b->lo[k]));
+          cairo_move_to(cr, devX(b->x[i]), devY(b->hi[i]));
+          for (std::size_t k = i + 1; k < j; ++k) cairo_line_to(cr, devX(b->x[k]), devY(b->hi[k]));
+          for (std::size_t k = j; k-- > i;) cairo_line_to(cr, devX(b->x[k]), devY(b->lo[k]));
           cairo_close_path(cr);
           fillPath(b->style);
         }
@@ -562,47 +562,47 @@ struct AxesPainter {
     } else if (const auto* p = std::get_if<Axes::Polygon>(&item)) {
       const std::size_t n = std::min(p->x.size(), p->y.size());
       if (n < 2) return;
-      cairo_move_to(cr, X(p->x[0]), Y(p->y[0]));
-      for (std::size_t k = 1; k < n; ++k) cairo_line_to(cr, X(p->x[k]), Y(p->y[k]));
+      cairo_move_to(cr, devX(p->x[0]), devY(p->y[0]));
+      for (std::size_t k = 1; k < n; ++k) cairo_line_to(cr, devX(p->x[k]), devY(p->y[k]));
       cairo_close_path(cr);
       fillPath(p->style);
     } else if (const auto* br = std::get_if<Axes::Bars>(&item)) {
       for (std::size_t i = 0; i < std::min(br->x.size(), br->h.size()); ++i) {
         if (!std::isfinite(br->h[i])) continue;
-        const double xl = X(br->x[i] - 0.5 * br->style.width),
-                     xr = X(br->x[i] + 0.5 * br->style.width);
-        const double yt = Y(std::max(0.0, br->h[i])), yb = Y(std::min(0.0, br->h[i]));
+        const double xl = devX(br->x[i] - 0.5 * br->style.width),
+                     xr = devX(br->x[i] + 0.5 * br->style.width);
+        const double yt = devY(std::max(0.0, br->h[i])), yb = devY(std::min(0.0, br->h[i]));
         cairo_rectangle(cr, xl, yt, xr - xl, yb - yt);
         fillPath(br->style.fill);
         if (i < br->err.size() && std::isfinite(br->err[i]) && br->err[i] != 0.0) {
-          const double xc = X(br->x[i]);
+          const double xc = devX(br->x[i]);
           const double e = std::abs(br->err[i]);
           setColor(br->style.error_color);
           cairo_set_line_width(cr, br->style.error_width_px);
           cairo_set_dash(cr, nullptr, 0, 0);
-          cairo_move_to(cr, xc, Y(br->h[i] - e));
-          cairo_line_to(cr, xc, Y(br->h[i] + e));
+          cairo_move_to(cr, xc, devY(br->h[i] - e));
+          cairo_line_to(cr, xc, devY(br->h[i] + e));
           for (double yv : {br->h[i] - e, br->h[i] + e}) {
-            cairo_move_to(cr, xc - 0.5 * br->style.cap_px, Y(yv));
-            cairo_line_to(cr, xc + 0.5 * br->style.cap_px, Y(yv));
+            cairo_move_to(cr, xc - 0.5 * br->style.cap_px, devY(yv));
+            cairo_line_to(cr, xc + 0.5 * br->style.cap_px, devY(yv));
           }
           cairo_stroke(cr);
         }
       }
     } else if (const auto* r = std::get_if<Axes::RefLine>(&item)) {
       if (r->horizontal) {
-        cairo_move_to(cr, px0, Y(r->v));
-        cairo_line_to(cr, px0 + pw, Y(r->v));
+        cairo_move_to(cr, px0, devY(r->v));
+        cairo_line_to(cr, px0 + pw, devY(r->v));
       } else {
-        cairo_move_to(cr, X(r->v), py0);
-        cairo_line_to(cr, X(r->v), py0 + ph);
+        cairo_move_to(cr, devX(r->v), py0);
+        cairo_line_to(cr, devX(r->v), py0 + ph);
       }
       setLine(r->style);
       cairo_stroke(cr);
     } else if (const auto* t = std::get_if<Axes::Text>(&item)) {
       setFont(t->size_px > 0 ? t->size_px : font_px);
       setColor(t->color);
-      cairo_move_to(cr, X(t->x), Y(t->y));
+      cairo_move_to(cr, devX(t->x), devY(t->y));
       cairo_show_text(cr, t->text.c_str());
     } else if (const auto* im = std::get_if<Axes::Image>(&item)) {
       drawImage(*im);
@@ -627,7 +627,7 @@ struct AxesPainter {
       }
     }
     cairo_surface_mark_dirty(s);
-    const double dx0 = X(im.x0), dx1 = X(im.x1), dy0 = Y(im.y1), dy1 = Y(im.y0);
+    const double dx0 = devX(im.x0), dx1 = devX(im.x1), dy0 = devY(im.y1), dy1 = devY(im.y0);
     const double sx = (dx1 - dx0) / img.width(), sy = (dy1 - dy0) / img.height();
     cairo_save(cr);
     cairo_translate(cr, dx0, dy0);
@@ -653,11 +653,11 @@ struct AxesPainter {
     auto polyline = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
       for (std::size_t i = 0; i < std::min(xs.size(), ys.size()); ++i) {
         if (!std::isfinite(xs[i]) || !std::isfinite(ys[i])) continue;
-        const double x = X(xs[i]), y = Y(ys[i]);
+        const double x = devX(xs[i]), y = devY(ys[i]);
         cost += inside(x, y);
         if (i + 1 < std::min(xs.size(), ys.size()) && std::isfinite(xs[i + 1]) &&
             std::isfinite(ys[i + 1])) {
-          const double x2 = X(xs[i + 1]), y2 = Y(ys[i + 1]);
+          const double x2 = devX(xs[i + 1]), y2 = devY(ys[i + 1]);
           const int n = std::min(200, static_cast<int>(std::hypot(x2 - x, y2 - y) / 8.0));
           for (int k = 1; k < n; ++k) cost += inside(x + (x2 - x) * k / n, y + (y2 - y) * k / n);
         }
@@ -667,7 +667,7 @@ struct AxesPainter {
       if (const auto* l = std::get_if<Axes::Line>(&item)) polyline(l->x, l->y);
       if (const auto* sc = std::get_if<Axes::Scatter>(&item)) {
         for (std::size_t i = 0; i < std::min(sc->x.size(), sc->y.size()); ++i)
-          cost += 4.0 * inside(X(sc->x[i]), Y(sc->y[i]));
+          cost += 4.0 * inside(devX(sc->x[i]), devY(sc->y[i]));
       }
       if (const auto* b = std::get_if<Axes::Band>(&item)) {
         polyline(b->x, b->lo);
@@ -680,9 +680,9 @@ struct AxesPainter {
               i < br->err.size() && std::isfinite(br->err[i]) ? std::abs(br->err[i]) : 0.0;
           const double top = br->h[i] >= 0 ? br->h[i] + e : 0.0,
                        bottom = br->h[i] >= 0 ? 0.0 : br->h[i] - e;
-          const double ix = std::min(lx + w, X(br->x[i] + 0.5 * br->style.width)) -
-                            std::max(lx, X(br->x[i] - 0.5 * br->style.width));
-          const double iy = std::min(ly + h, Y(bottom)) - std::max(ly, Y(top));
+          const double ix = std::min(lx + w, devX(br->x[i] + 0.5 * br->style.width)) -
+                            std::max(lx, devX(br->x[i] - 0.5 * br->style.width));
+          const double iy = std::min(ly + h, devY(bottom)) - std::max(ly, devY(top));
           if (ix > 0 && iy > 0) cost += ix * iy / 16.0;
         }
       }
