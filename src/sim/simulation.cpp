@@ -69,12 +69,14 @@ std::vector<std::uint8_t> polygonMask(const GridGeometry& g, const std::vector<V
     }
     std::sort(xs.begin(), xs.end());
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
-      // Cells whose centre x lies in [xs[k], xs[k+1]).
-      const int x0 =
-          std::max(0, static_cast<int>(std::ceil((xs[k] - g.origin_x) / g.resolution - 0.5)));
-      const int x1 =
-          std::min(g.width - 1,
-                   static_cast<int>(std::ceil((xs[k + 1] - g.origin_x) / g.resolution - 0.5)) - 1);
+      // Cells whose centre x lies in [xs[k], xs[k+1]), clamped to the grid in floating point
+      // first (an area may reach far beyond the map).
+      auto column = [&](double wx) {
+        const double c = std::ceil((wx - g.origin_x) / g.resolution - 0.5);
+        return static_cast<int>(std::clamp(c, -1.0, static_cast<double>(g.width) + 1.0));
+      };
+      const int x0 = std::max(0, column(xs[k]));
+      const int x1 = std::min(g.width - 1, column(xs[k + 1]) - 1);
       for (int x = x0; x <= x1; ++x) mask[g.index({x, y})] = 1;
     }
   }
