@@ -259,6 +259,26 @@ TEST(GoalSelectionRuns, TheRobotStaysInTheAreaAndCoverageCountsIt) {
   EXPECT_LT(r.metrics.exploration_time_s, whole.metrics.exploration_time_s);
 }
 
+TEST(GoalSelectionRuns, AnAreaBeyondTheMapCoversItAndAPolygonItsInside) {
+  auto w = simpleWorld();
+  SimConfig config;
+  config.exploration.area = "-1e12,-1e12,1e12,1e12";
+  const Pose2 start = startForSeed(*w, config, 1);
+  Simulation all(w, config, makeStrategy("ssrg", config), start);
+  std::size_t inside = 0;
+  for (const std::uint8_t b : all.inArea()) inside += b;
+  EXPECT_EQ(inside, w->truth.geometry().size());
+  // A triangle: the cell centres inside it, by the even-odd rule.
+  config.exploration.area = "0,0;10,0;0,8";
+  Simulation tri(w, config, makeStrategy("ssrg", config), start);
+  const GridGeometry& g = w->truth.geometry();
+  for (const Cell c :
+       {Cell{2, 2}, Cell{g.width - 3, g.height - 3}, Cell{g.width / 4, g.height / 4}}) {
+    const Vec2 p = g.cellCenter(c);
+    EXPECT_EQ(tri.inArea()[g.index(c)] != 0, p.x / 10.0 + p.y / 8.0 < 1.0) << p.x << "," << p.y;
+  }
+}
+
 TEST(GoalSelectionRuns, ReturnHomeEndsAtTheStartAndIsTimedApart) {
   SimConfig config;
   config.exploration.return_home = true;
