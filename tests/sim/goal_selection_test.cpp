@@ -247,7 +247,11 @@ TEST(GoalSelectionRuns, TheRobotStaysInTheAreaAndCoverageCountsIt) {
   SimConfig config;
   config.exploration.area = "0,0,5,8";  // the west half of the 10 x 8 m map
   auto w = simpleWorld();
+  // A start inside the area (the draw depends on the resolution: take the first that is).
   Pose2 start = startForSeed(*w, config, 1);
+  for (std::uint64_t seed = 2; start.x > 4.5 && seed < 100; ++seed)
+    start = startForSeed(*w, config, seed);
+  ASSERT_LE(start.x, 4.5);
   const RunResult r = runExploration(w, config, "ssrg", start);
   ASSERT_EQ(r.status, RunStatus::Complete);
   // Goals lie inside the area; the body reaches at most a goal-standing offset beyond it.
