@@ -34,7 +34,9 @@ void PathDistanceField::reset(const KnowledgeMap& map, Cell start, bool cross_th
 
 bool PathDistanceField::settle() {
   while (!queue_.empty()) {
-    const auto [d, c] = queue_.top();
+    // Plain names, not a structured binding: the lambda below captures them (clang 14).
+    const std::uint32_t d = queue_.top().first;
+    const std::uint32_t c = queue_.top().second;
     queue_.pop();
     if (done_[c] || d != dist_[c]) continue;  // a stale entry
     done_[c] = 1;
