@@ -75,6 +75,17 @@ class GoalContext {
   virtual std::mt19937_64& rng() = 0;
 };
 
+/// A uniform draw in [0, n) from 'rng' (n > 0) by rejection, the same on every standard
+/// library (std::uniform_int_distribution is not), so seeded runs repeat everywhere.
+inline std::size_t uniformBelow(std::mt19937_64& rng, std::size_t n) {
+  const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
+  std::uint64_t x;
+  do {
+    x = rng();
+  } while (x >= limit);
+  return static_cast<std::size_t>(x % n);
+}
+
 /// Where to go: picks the next goal. One instance per run; it may keep state across decisions.
 class GoalSelector {
  public:

@@ -17,15 +17,6 @@ namespace exsim {
 
 namespace {
 
-std::size_t drawBelow(std::mt19937_64& rng, std::size_t n) {
-  const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
-  std::uint64_t x;
-  do {
-    x = rng();
-  } while (x >= limit);
-  return static_cast<std::size_t>(x % n);
-}
-
 class InfoGainSelector final : public GoalSelector {
  public:
   InfoGainSelector(double lambda_per_m, int samples)
@@ -42,7 +33,7 @@ class InfoGainSelector final : public GoalSelector {
       std::vector<Cell> cells{r.nearest_cell};
       std::vector<std::uint32_t> pool = r.cells;
       for (int k = 1; k < samples_ && !pool.empty(); ++k) {
-        const std::size_t i = drawBelow(context.rng(), pool.size());
+        const std::size_t i = uniformBelow(context.rng(), pool.size());
         cells.push_back(g.cellAt(pool[i]));
         pool[i] = pool.back();
         pool.pop_back();

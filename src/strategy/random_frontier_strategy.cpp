@@ -13,14 +13,7 @@ class RandomFrontierSelector final : public GoalSelector {
   std::optional<Goal> choose(GoalContext& context) override {
     const auto& regions = context.frontierRegions();
     if (regions.empty()) return std::nullopt;
-    // Uniform by hand: std::uniform_int_distribution is not the same on every library.
-    const std::uint64_t n = regions.size();
-    const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
-    std::uint64_t x;
-    do {
-      x = context.rng()();
-    } while (x >= limit);
-    const FrontierRegionInfo& r = regions[static_cast<std::size_t>(x % n)];
+    const FrontierRegionInfo& r = regions[uniformBelow(context.rng(), regions.size())];
     return Goal{r.nearest_cell, r.nearest_cell};
   }
 };
