@@ -269,6 +269,7 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
   frontier_pos_[last] = p;
   frontier_.pop_back();
   frontier_pos_[i] = kNoPos;
+  if (!square_pass_.empty()) square_pass_.erase(i);
 }
 
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
@@ -592,8 +593,7 @@ bool KnowledgeMap::squareTest(int x, int y) const {
       }
     }
     if (ok) {
-      SquarePass& memo = square_pass_[static_cast<std::size_t>(y * w + x) % kSquarePassSlots];
-      memo.index = static_cast<std::uint32_t>(y * w + x);
+      SquarePass& memo = square_pass_[static_cast<std::uint32_t>(y * w + x)];
       memo.bx0 = static_cast<std::uint16_t>(block_of_x_[x_lo]);
       memo.bx1 = static_cast<std::uint16_t>(block_of_x_[x_hi]);
       memo.by0 = static_cast<std::uint16_t>(block_row_of_y_[y_lo]);
@@ -620,10 +620,14 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   // the passage byte, where the search reads it too).
   bool ok = !(config_.frontier.require_passable && obstacleWithinRadius(index));
   if (ok && block_ > 0) {
-    const SquarePass& memo = square_pass_[index % kSquarePassSlots];
-    if (config_.frontier.exact_unknown_square && memo.index == index &&
-        unknownInBlocks(memo.bx0, memo.bx1, memo.by0, memo.by1) == memo.unknown_total)
-      return true;
+    if (config_.frontier.exact_unknown_square) {
+      const auto memo = square_pass_.find(static_cast<std::uint32_t>(index));
+      if (memo != square_pass_.end()) {
+        const SquarePass& m = memo->second;
+        if (unknownInBlocks(m.bx0, m.bx1, m.by0, m.by1) == m.unknown_total) return true;
+        square_pass_.erase(memo);  // rescanned below; passes again only with a new total
+      }
+    }
     const Cell c = geometry_.cellAt(index);
     ok = config_.frontier.exact_unknown_square ? squareTest(c.x, c.y) : blockTest(c.x, c.y);
   }

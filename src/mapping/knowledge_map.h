@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "grid/grid.h"
@@ -225,15 +226,15 @@ class KnowledgeMap {
   mutable std::vector<std::uint8_t> passage_;
   // Cells that passed the exact square test, with the unknown-cell total of the blocks
   // covering the passing square then: while that total is unchanged (counts only fall), no
-  // cell of the square became known, so the cell still passes without a rescan. The search
-  // and the goal checks ask about the same valid cells again and again.
+  // cell of the square became known, so the cell still passes without a rescan. The search,
+  // the goal checks and the goal selectors' frontier regions ask about the same valid cells
+  // again and again. One entry per passing frontier cell (a few thousand at most), dropped
+  // when the cell leaves the frontier.
   struct SquarePass {
-    std::uint32_t index = 0xFFFFFFFFu;
     std::uint32_t unknown_total = 0;
     std::uint16_t bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
   };
-  static constexpr std::size_t kSquarePassSlots = 64;
-  mutable SquarePass square_pass_[kSquarePassSlots];
+  mutable std::unordered_map<std::uint32_t, SquarePass> square_pass_;
   std::uint32_t unknownInBlocks(int bx0, int bx1, int by0, int by1) const;
   // A block has just stopped being fully unknown: its unknown cells become thin candidates.
   void openBlock(std::uint32_t bx, std::uint32_t by);

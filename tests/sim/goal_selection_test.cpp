@@ -9,6 +9,7 @@
 #include "experiment/run_output.h"
 #include "experiment/single_run.h"
 #include "grid/error.h"
+#include "planning/frontier_search.h"
 #include "planning/grid_dijkstra.h"
 #include "planning/information_gain.h"
 #include "planning/path_distance_field.h"
@@ -165,6 +166,57 @@ TEST(PathDistanceField, EqualsTheSearchFieldOnAKnownMap) {
   }
   // Around the wall: longer than the straight line.
   EXPECT_GT(field.distanceM(g.toCell(2.6, 0.5)), 5.0);
+}
+
+// The planner's C-space without goals: the reference flood for the field.
+struct NoGoalView {
+  const KnowledgeMap* map;
+  int width() const { return map->geometry().width; }
+  int height() const { return map->geometry().height; }
+  bool traversable(std::size_t i, int, int) const { return plannerTraversable(*map, i, true); }
+  bool goal(std::size_t) const { return false; }
+};
+
+TEST(PathDistanceField, NearThenFarQueriesWithBoundsEqualTheFullFlood) {
+  // Unknown space on the right (frontiers), two walls: the field's caps grow query by query.
+  const KnowledgeMap map =
+      knownMap(12.0, 6.0, {{8.0, 0.0, 12.0, 6.0}}, {{2.0, 0.0, 2.1, 4.0}, {5.0, 2.0, 5.1, 6.0}});
+  const GridGeometry& g = map.geometry();
+  const Cell start = g.toCell(1.0, 1.0);
+  DijkstraWorkspace ws;
+  ASSERT_FALSE(gridDijkstra(NoGoalView{&map}, g.index(start), ws).found);
+  PathDistanceField field;
+  field.reset(map, start, true);
+  std::vector<Cell> cells;
+  for (int r = 0; r < std::max(g.width, g.height); r += 7) {
+    cells.push_back({std::min(start.x + r, g.width - 1), start.y});
+    cells.push_back({std::min(start.x + r, g.width - 1), std::min(start.y + r / 2, g.height - 1)});
+  }
+  std::size_t finite = 0;
+  for (const Cell& c : cells) {
+    const std::uint32_t truth = ws.scaledDistance(g.index(c));
+    for (const std::uint32_t within :
+         {kMaxScaledDistance, 300u * kOrthogonalStepCost, 40u * kOrthogonalStepCost}) {
+      const std::uint32_t expect = truth <= within ? truth : kUnreachedDistance;
+      EXPECT_EQ(field.scaledDistance(c, within), expect)
+          << c.x << "," << c.y << " within " << within;
+    }
+    finite += truth != kUnreachedDistance;
+  }
+  EXPECT_GT(finite, cells.size() / 2);
+  // A frontier cell (unknown): the distance to stand beside it, one step past a neighbour.
+  const Cell frontier = g.toCell(8.02, 1.0);
+  ASSERT_TRUE(map.isFrontier(g.index(frontier)));
+  double beside = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 8; ++k) {
+    const Cell n{frontier.x + kGridDirections[k].dx, frontier.y + kGridDirections[k].dy};
+    const std::uint32_t d = ws.scaledDistance(g.index(n));
+    if (d != kUnreachedDistance)
+      beside = std::min(beside, (d + (k < 4 ? kOrthogonalStepCost : kDiagonalStepCost)) /
+                                    kStepCostPerCell * g.resolution);
+  }
+  EXPECT_DOUBLE_EQ(field.distanceM(frontier), beside);
+  EXPECT_TRUE(std::isinf(field.distanceM(frontier, beside - 0.05)));
 }
 
 TEST(InformationGain, UnknownDiscIsItsAreaAndWallsStopRays) {
