@@ -95,7 +95,7 @@ struct TimelineSample {
 struct RunEvent {
   double t = 0.0;
   /// "scan_start", "scan_end", "stop", "replan", "fallback", "hold", "hold_released",
-  /// "contact", "end".
+  /// "contact", "abandon", "no_frontier_left" (a manual run ends by itself), "end".
   std::string kind;
   std::string detail;
 };

@@ -220,6 +220,31 @@ void Simulation::end(RunStatus status) {
   recordTimeline();
 }
 
+// An operator run ends by itself once no valid frontier is reachable, as a strategy's does;
+// not during a scan (the first one starts from a nearly empty map). A robot touching a wall
+// stands on a cell outside the C-space, and a search from a nearby cell may start in a pocket:
+// only a search from the robot's own cell counts. And the C-space of a half-seen doorway can be
+// closed where the operator sees a way through: only kManualFrontierMissesToEnd failures in a
+// row, kManualFrontierCheckPeriod_s apart, end the run.
+void Simulation::checkManualFrontiersLeft() {
+  constexpr double kManualFrontierCheckPeriod_s = 1.0;
+  constexpr int kManualFrontierMissesToEnd = 5;
+  if (scanning() || time_s_ + 1e-9 < manual_next_check_s_) return;
+  manual_next_check_s_ = time_s_ + kManualFrontierCheckPeriod_s;
+  const GridGeometry& g = knowledge_.geometry();
+  const FrontierSearchResult r =
+      closestFrontier(knowledge_, g.toCell(pose_.x, pose_.y), search_, config_.search, nullptr,
+                      goal_allowed_.empty() ? nullptr : goal_allowed_.data());
+  if (r.status != FrontierSearchStatus::NoReachableFrontier || r.start_relocated) {
+    manual_frontier_misses_ = 0;
+    return;
+  }
+  if (++manual_frontier_misses_ < kManualFrontierMissesToEnd) return;
+  no_frontier_left_ = true;
+  events_.push_back(
+      {time_s_, "no_frontier_left", std::to_string(r.cells_settled) + " cells searched"});
+}
+
 double Simulation::sweptCoverage() const {
   if (component_free_in_block_.empty() || start_component_size_ == 0) return coverage();
   // A block is swept from its first known cell on: add the blocks swept since last time.
@@ -668,8 +693,10 @@ bool Simulation::step() {
 
   // 2. Decide.
   if (strategy_->manual()) {
-    if (manual_finish_) {
+    checkManualFrontiersLeft();
+    if (manual_finish_ || no_frontier_left_) {
       end(RunStatus::Finished);
+      metrics_.wall_s += seconds(Clock::now() - wall0);
       return false;
     }
   } else if (scan_beams_left_ == 0 && returning_) {

@@ -91,6 +91,14 @@ class Simulation {
   void setManualCommand(double forward_mps, double turn_rate_rps);
   /// For manual strategies: the operator declares the exploration finished.
   void finishManual();
+  /// For manual strategies: true once the run ended by itself because no valid frontier was
+  /// reachable from the robot (see checkManualFrontiersLeft in simulation.cpp).
+  bool noFrontierLeft() const { return no_frontier_left_; }
+  /// Known free cells of the start's component (inside the exploration area, if any) over
+  /// its size: the run's coverage so far, kept up to date with every beam.
+  double coverage() const;
+  /// The same over the cells of the blocks some beam has swept (see RunMetrics).
+  double sweptCoverage() const;
 
  private:
   // Everything of the result but the recorded series.
@@ -121,8 +129,8 @@ class Simulation {
   GuardVerdict guardHolds(const Pose2& next);
   void recordTimeline();
   void end(RunStatus status);
-  double coverage() const;
-  double sweptCoverage() const;
+  // Manual runs end by themselves once no valid frontier is reachable for a while.
+  void checkManualFrontiersLeft();
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
   mutable std::size_t swept_blocks_seen_ = 0;
   mutable std::size_t swept_free_cells_ = 0;
@@ -204,6 +212,9 @@ class Simulation {
   double manual_forward_ = 0.0;
   double manual_turn_ = 0.0;
   bool manual_finish_ = false;
+  double manual_next_check_s_ = 0.0;
+  int manual_frontier_misses_ = 0;
+  bool no_frontier_left_ = false;
 
   // Stuck detection: last time something was learnt or the robot moved away from an anchor.
   double last_progress_s_ = 0.0;

@@ -48,8 +48,6 @@ constexpr double kComposeMinIntervalSmall_s = 1.0 / 30.0;
 constexpr double kComposeMinIntervalBig_s = 1.0 / 15.0;
 constexpr std::size_t kSmallMapCells = std::size_t{1} << 20;
 // How often (simulated time) an operator run checks for a valid frontier left.
-constexpr double kFrontierCheckPeriod_s = 1.0;
-constexpr int kFrontierMissesToEnd = 5;
 // Trail points closer than this to the last one are not kept. [m]
 constexpr double kTrailStep_m = 0.01;
 // The valid-frontier colour of composeMapRaster, for the dots drawn when zoomed out.
@@ -180,10 +178,6 @@ class ViewerApp {
     }
     // The operator sees only what the robot knows.
     if (manual_) layers_.truth = false;
-    const GridGeometry& g = o.world->truth.geometry();
-    const Cell sc = g.toCell(o.start.x, o.start.y);
-    start_component_ = o.world->component.at(sc);
-    start_component_size_ = o.world->component_size[static_cast<std::size_t>(start_component_)];
     trail_.push_back({o.start.x, o.start.y});
   }
 
@@ -374,7 +368,6 @@ class ViewerApp {
         sim_->setManualCommand(c.u, c.omega);
         command_ = c;
       }
-      checkFrontiersLeft();
     }
     const bool running = sim_->step();
     ++ticks_since_compose_;
@@ -383,32 +376,6 @@ class ViewerApp {
     if (std::hypot(p.x - last.x, p.y - last.y) >= kTrailStep_m) trail_.push_back({p.x, p.y});
     if (!running) onRunEnded();
     return running;
-  }
-
-  // An operator run ends by itself once no valid frontier is reachable, as a strategy's does;
-  // not during the initial scan, when the map is still (nearly) empty. A robot touching a wall
-  // stands on a cell outside the C-space and the search would start from a nearby cell that
-  // may lie in a pocket: only a search from the robot's own cell counts. And the C-space of a
-  // half-seen doorway can be closed where the operator sees a way through: only
-  // kFrontierMissesToEnd failures in a row (seconds of simulated time) end the run.
-  void checkFrontiersLeft() {
-    if (sim_->scanning() || sim_->time() + 1e-9 < next_frontier_check_s_) return;
-    next_frontier_check_s_ = sim_->time() + kFrontierCheckPeriod_s;
-    const GridGeometry& g = sim_->knowledge().geometry();
-    const Pose2 p = sim_->pose();
-    const FrontierSearchResult r =
-        closestFrontier(sim_->knowledge(), g.toCell(p.x, p.y), frontier_ws_, o_.config.search);
-    if (r.status != FrontierSearchStatus::NoReachableFrontier || r.start_relocated) {
-      frontier_misses_ = 0;
-      return;
-    }
-    if (++frontier_misses_ < kFrontierMissesToEnd) return;
-    no_frontier_left_ = true;
-    std::fprintf(stderr,
-                 "exsim view: no valid frontier is reachable from (%.3f, %.3f) at t = %.1f s "
-                 "(%zu cells searched): the run ends\n",
-                 p.x, p.y, sim_->time(), r.cells_settled);
-    sim_->finishManual();
   }
 
   bool pastExitTime() const { return batch_ && sim_->time() + 1e-9 >= o_.exit_after_s; }
@@ -454,6 +421,13 @@ class ViewerApp {
     result.has_seed = o_.has_seed;
     result.seed = o_.seed;
     final_metrics_ = result.metrics;
+    if (sim_->noFrontierLeft()) {
+      const Pose2 p = sim_->pose();
+      std::fprintf(stderr,
+                   "exsim view: no valid frontier is reachable from (%.3f, %.3f) at t = %.1f s: "
+                   "the run ends\n",
+                   p.x, p.y, sim_->time());
+    }
     if (!o_.out_dir.empty()) {
       writeRunDirectory(o_.out_dir, result, o_.config);
       save_message_ = "saved to " + o_.out_dir;
@@ -490,32 +464,16 @@ class ViewerApp {
     if (follow_) view_.center = {sim_->pose().x, sim_->pose().y};
   }
 
-  // Live coverage: known free cells of the start's component over its size (what the run
-  // reports at its end), counted at most twice a second.
-  void updateCoverage(Clock::time_point now, bool force) {
-    if (sim_->status() != RunStatus::Running) {
-      coverage_ = final_metrics_.coverage;
-      return;
-    }
-    if (coverage_time_s_ == sim_->time()) return;
-    if (!force && o_.world->truth.size() > kSmallMapCells &&
-        secondsBetween(last_coverage_, now) < 0.5)
-      return;
-    last_coverage_ = now;
-    coverage_time_s_ = sim_->time();
-    const KnowledgeMap& k = sim_->knowledge();
-    const auto& comp = o_.world->component;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < comp.size(); ++i)
-      n += (comp[i] == start_component_ && k.state(i) == CellState::Free) ? 1 : 0;
-    coverage_ = start_component_size_ ? static_cast<double>(n) / start_component_size_ : 0.0;
+  // Live coverage: the simulation's own (the start's component, inside the area if any).
+  void updateCoverage() {
+    coverage_ = sim_->status() == RunStatus::Running ? sim_->coverage() : final_metrics_.coverage;
   }
 
   void render(bool screenshot) {
     const auto now = Clock::now();
     if (manual_) layers_.truth = false;
     updateView();
-    updateCoverage(now, screenshot);
+    updateCoverage();
     SDL_Renderer* r = sdl_.renderer();
     SDL_RenderSetViewport(r, nullptr);
     SDL_RenderSetClipRect(r, nullptr);
@@ -657,7 +615,7 @@ class ViewerApp {
     const double area =
         static_cast<double>(sim_->knowledge().freeCount()) * g.resolution * g.resolution;
     ImGui::Text("status    %s%s", runStatusName(sim_->status()),
-                no_frontier_left_ ? " (no valid frontier left)" : "");
+                sim_->noFrontierLeft() ? " (no valid frontier left)" : "");
     ImGui::Text("time      %.1f s", sim_->time());
     ImGui::Text("path      %.2f m", m.path_length_m);
     ImGui::Text("explored  %.1f m^2", area);
@@ -711,10 +669,6 @@ class ViewerApp {
   OperatorInput input_;
   BodyTwist command_{};
   std::optional<InputScriptPlayer> player_;
-  DijkstraWorkspace frontier_ws_;
-  double next_frontier_check_s_ = 0.0;
-  bool no_frontier_left_ = false;
-  int frontier_misses_ = 0;
 
   DrawLayers layers_;
   std::vector<DebugColor> raster_;
@@ -742,11 +696,7 @@ class ViewerApp {
   bool max_speed_ = false;
   bool quit_ = false;
 
-  std::int32_t start_component_ = -1;
-  std::size_t start_component_size_ = 0;
   double coverage_ = 0.0;
-  double coverage_time_s_ = -1.0;
-  Clock::time_point last_coverage_{};
   RunMetrics final_metrics_;
   std::string save_message_;
   std::int64_t frames_ = 0;

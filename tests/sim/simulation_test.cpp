@@ -12,6 +12,7 @@
 #include "experiment/single_run.h"
 #include "grid/error.h"
 #include "robot/contact.h"
+#include "strategy/operator_strategy.h"
 
 namespace exsim {
 namespace {
@@ -264,6 +265,34 @@ TEST(Simulation, TimeoutAndBadStartsAreReported) {
                InputError);
   EXPECT_THROW(Simulation(w, config, defaultStrategyRegistry().create("ssrg"), {-5, 3, 0}),
                InputError);
+}
+
+TEST(Simulation, AManualRunEndsByItselfOnceNoFrontierIsReachable) {
+  // A closed 3 x 2 m room: the operator stands still, the first scan sees all of it, and the
+  // simulation (not the viewer) ends the run a few checks later, with coverage kept by itself.
+  TruthMap t(GridGeometry{0.02, 0, 0, 150, 100}, CellState::Free);
+  for (int x = 0; x < 150; ++x) t.at({x, 0}) = t.at({x, 99}) = CellState::Occupied;
+  for (int y = 0; y < 100; ++y) t.at({0, y}) = t.at({149, y}) = CellState::Occupied;
+  auto w = World::prepare("room", "test", std::move(t));
+  SimConfig config;
+  Simulation sim(w, config, defaultStrategyRegistry().create(kOperatorStrategyId), {1.5, 1.0, 0.0});
+  sim.setManualCommand(0.0, 0.0);
+  double last_coverage = 0.0;
+  while (sim.step()) {
+    EXPECT_GE(sim.coverage(), last_coverage);
+    last_coverage = sim.coverage();
+    ASSERT_LT(sim.time(), 60.0) << "the run should have ended";
+  }
+  EXPECT_TRUE(sim.noFrontierLeft());
+  const RunResult r = sim.result();
+  EXPECT_EQ(r.status, RunStatus::Finished);
+  EXPECT_GT(r.metrics.coverage, 0.9);
+  EXPECT_DOUBLE_EQ(r.metrics.coverage, sim.coverage());
+  // Ended after the first scan (5 s) plus five checks a second apart, not before.
+  EXPECT_GE(sim.time(), 5.0 + 4.0 - 0.05);
+  bool logged = false;
+  for (const RunEvent& e : r.events) logged = logged || e.kind == "no_frontier_left";
+  EXPECT_TRUE(logged);
 }
 
 }  // namespace
