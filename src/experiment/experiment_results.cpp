@@ -91,7 +91,8 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
-        "max_wheel_speed_mps,beams,planning_wall_s,wall_s\n";
+        "goals_abandoned,return_path_m,return_time_s,max_wheel_speed_mps,beams,planning_wall_s,"
+        "wall_s\n";
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
     const RunMetrics& m = r.metrics;
@@ -102,6 +103,7 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
        << ',' << f6(m.coverage) << ',' << f6(m.swept_coverage) << ',' << m.stops << ',' << m.replans
        << ',' << m.fallbacks << ',' << m.contacts << ',' << m.holds << ',' << f6(m.time_held_s)
        << ',' << f6(m.time_stopped_s) << ',' << f6(m.time_driving_s) << ',' << f6(m.time_turning_s)
+       << ',' << m.goals_abandoned << ',' << f6(m.return_path_m) << ',' << f6(m.return_time_s)
        << ',' << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.planning_wall_s) << ','
        << f6(m.wall_s) << '\n';
   }

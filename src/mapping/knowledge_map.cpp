@@ -56,6 +56,10 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
     disc_.push_back({dy, isqrtFloor(static_cast<long long>(radius2_cells_) - dy * dy)});
   }
 
+  tiles_x_ = (geometry.width + (1 << kTileShift) - 1) >> kTileShift;
+  tiles_y_ = (geometry.height + (1 << kTileShift) - 1) >> kTileShift;
+  tile_known_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y_), 0);
+
   if (config.frontier.min_unknown_block_m > 0.0) {
     square_ = std::max(1, static_cast<int>(std::lround(config.frontier.min_unknown_block_m /
                                                        geometry.resolution)));
@@ -275,6 +279,7 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
 inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   states_[i] = CellState::Free;
   ++free_count_;
+  countKnownInTile(x, y);
   // Free cells are never frontier cells: the frontier bits stay only until
   // fixFrontierAround removes the cell from the set, next.
   passage_[i] =
@@ -337,6 +342,7 @@ void KnowledgeMap::flushFree() {
 inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
   states_[i] = CellState::Occupied;
   ++occupied_count_;
+  countKnownInTile(x, y);
   if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i), x, y);
   passage_[i] = 0;
   if (block_ > 0) countKnownInBlock(x, y);
@@ -647,6 +653,18 @@ bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
     return true;
   }
   return false;
+}
+
+std::uint64_t KnowledgeMap::knownInTiles(int tx0, int tx1, int ty0, int ty1) const {
+  tx0 = std::max(tx0, 0), ty0 = std::max(ty0, 0);
+  tx1 = std::min(tx1, tiles_x_ - 1), ty1 = std::min(ty1, tiles_y_ - 1);
+  std::uint64_t n = 0;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    const std::uint32_t* row =
+        tile_known_.data() + static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_);
+    for (int tx = tx0; tx <= tx1; ++tx) n += row[tx];
+  }
+  return n;
 }
 
 int KnowledgeMap::unknownInBlock(int bx, int by) const {

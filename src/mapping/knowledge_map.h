@@ -160,6 +160,17 @@ class KnowledgeMap {
   /// Number of blocks along y.
   int blocksY() const { return blocks_y_; }
 
+  /// Cells that became known are also counted per tile of 2^kTileShift cells a side: while
+  /// the count of a set of tiles is unchanged, no cell in them changed (cells only ever go
+  /// from unknown to known), so anything computed from those cells still holds.
+  static constexpr int kTileShift = 6;
+  /// Number of tiles along x.
+  int tilesX() const { return tiles_x_; }
+  /// Number of tiles along y.
+  int tilesY() const { return tiles_y_; }
+  /// Cells known in the tiles [tx0, tx1] x [ty0, ty1] (clamped to the grid).
+  std::uint64_t knownInTiles(int tx0, int tx1, int ty0, int ty1) const;
+
   /// Known free cells.
   std::size_t freeCount() const { return free_count_; }
   /// Known occupied cells.
@@ -211,6 +222,13 @@ class KnowledgeMap {
 
   GridGeometry geometry_;
   MappingConfig config_;
+  // See knownInTiles().
+  std::vector<std::uint32_t> tile_known_;
+  int tiles_x_ = 0, tiles_y_ = 0;
+  void countKnownInTile(int x, int y) {
+    ++tile_known_[static_cast<std::size_t>(y >> kTileShift) * static_cast<std::size_t>(tiles_x_) +
+                  static_cast<std::size_t>(x >> kTileShift)];
+  }
   Grid<CellState> states_;
   // Position of each frontier cell in frontier_, kNoPos otherwise.
   std::vector<std::uint32_t> frontier_pos_;

@@ -39,7 +39,7 @@ std::vector<FrontierRegionInfo> allowedFrontierRegions(const KnowledgeMap& map, 
 
 SimGoalContext::SimGoalContext(const KnowledgeMap& map, Pose2 pose, double time_s, Cell robot_cell,
                                Cell start, const std::vector<std::uint8_t>* allowed,
-                               double gain_range_m, bool cross_thin_unknown,
+                               InformationGainCache& gains, bool cross_thin_unknown,
                                PathDistanceField& field, std::mt19937_64& rng,
                                ClosestSearch closest)
     : map_(map),
@@ -48,7 +48,7 @@ SimGoalContext::SimGoalContext(const KnowledgeMap& map, Pose2 pose, double time_
       robot_cell_(robot_cell),
       start_(start),
       allowed_(allowed),
-      gain_range_m_(gain_range_m),
+      gain_cache_(gains),
       cross_(cross_thin_unknown),
       field_(field),
       rng_(rng),
@@ -78,7 +78,7 @@ double SimGoalContext::informationGain(Cell cell) {
   const std::size_t i = g.index(cell);
   const auto it = gains_.find(i);
   if (it != gains_.end()) return it->second;
-  const double a = exsim::informationGain(map_, g.cellCenter(cell), gain_range_m_);
+  const double a = gain_cache_.gain(map_, cell);
   gains_.emplace(i, a);
   return a;
 }

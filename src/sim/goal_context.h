@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planning/information_gain.h"
 #include "planning/path_distance_field.h"
 #include "strategy/goal_selector.h"
 
@@ -22,7 +23,7 @@ class SimGoalContext final : public GoalContext {
   /// 'start' is the cell distances are measured from (the robot's, relocated into the
   /// C-space if needed; outside the grid: every distance +infinity).
   SimGoalContext(const KnowledgeMap& map, Pose2 pose, double time_s, Cell robot_cell, Cell start,
-                 const std::vector<std::uint8_t>* allowed, double gain_range_m,
+                 const std::vector<std::uint8_t>* allowed, InformationGainCache& gains,
                  bool cross_thin_unknown, PathDistanceField& field, std::mt19937_64& rng,
                  ClosestSearch closest);
 
@@ -49,7 +50,7 @@ class SimGoalContext final : public GoalContext {
   double time_s_;
   Cell robot_cell_, start_;
   const std::vector<std::uint8_t>* allowed_;
-  double gain_range_m_;
+  InformationGainCache& gain_cache_;
   bool cross_;
   PathDistanceField& field_;
   std::mt19937_64& rng_;

@@ -152,6 +152,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
     }
     rng_.seed(seed);
   }
+  gain_cache_.reset(config_.scanner.max_range_m);
   const int side = knowledge_.blockSideCells();
   if (side > 0) {
     const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
@@ -378,7 +379,7 @@ void Simulation::plan(ReplanReason reason) {
     // Goals that cannot be reached are given up one by one and the selector asked again.
     for (int attempt = 0; attempt < 16 && !has_goal_; ++attempt) {
       SimGoalContext ctx(knowledge_, pose_, time_s_, robot_cell, start,
-                         allowed == nullptr ? nullptr : &goal_allowed_, config_.scanner.max_range_m,
+                         allowed == nullptr ? nullptr : &goal_allowed_, gain_cache_,
                          config_.search.cross_thin_unknown, distance_field_, rng_, runClosest);
       const std::optional<Goal> goal = selector->choose(ctx);
       metrics_.planning_cells_settled += static_cast<std::int64_t>(ctx.distanceCellsSettled());

@@ -8,6 +8,7 @@
 
 #include "mapping/knowledge_map.h"
 #include "planning/frontier_search.h"
+#include "planning/information_gain.h"
 #include "planning/path_distance_field.h"
 #include "planning/reference_path.h"
 #include "robot/diff_drive.h"
@@ -234,6 +235,8 @@ class Simulation {
   // Goal selection (SPEC 7): the distance field shared by a decision's queries, the run's
   // random generator, the cells that may be goals.
   PathDistanceField distance_field_;
+  // Information gains of goal candidates, kept across decisions (exact: see the class).
+  InformationGainCache gain_cache_;
   std::mt19937_64 rng_;
   std::vector<std::uint8_t> in_area_;
   std::vector<std::uint8_t> goal_allowed_;

@@ -115,6 +115,9 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   EXPECT_EQ(a, b);
   // The wall columns are really there (and were the only ones dropped).
   EXPECT_NE(slurp(dir_.file("j1/runs.csv")).find(",planning_wall_s,wall_s"), std::string::npos);
+  // Abandoned goals and the way home (issue 15) are columns too.
+  EXPECT_NE(slurp(dir_.file("j1/runs.csv")).find(",goals_abandoned,return_path_m,return_time_s,"),
+            std::string::npos);
   EXPECT_EQ(slurp(dir_.file("j1/summary.csv")), slurp(dir_.file("j2/summary.csv")));
 
   // The experiment file travels with the results: bundled name kept, map path made absolute.

@@ -60,7 +60,8 @@ struct Decision {
   }
   std::optional<Goal> choose(const std::string& strategy, const StrategyParams* params = nullptr) {
     const Cell rc = map.geometry().toCell(pose.x, pose.y);
-    SimGoalContext ctx(map, pose, 0.0, rc, rc, nullptr, 30.0, true, field, rng,
+    gains.reset(30.0);
+    SimGoalContext ctx(map, pose, 0.0, rc, rc, nullptr, gains, true, field, rng,
                        [&]() -> const FrontierSearchResult& {
                          closest = closestFrontier(map, rc, ws);
                          return closest;
@@ -72,6 +73,7 @@ struct Decision {
   Pose2 pose;
   DijkstraWorkspace ws;
   PathDistanceField field;
+  InformationGainCache gains;
   std::mt19937_64 rng{7};
   FrontierSearchResult closest;
 };
@@ -222,15 +224,54 @@ TEST(PathDistanceField, NearThenFarQueriesWithBoundsEqualTheFullFlood) {
 TEST(InformationGain, UnknownDiscIsItsAreaAndWallsStopRays) {
   // All unknown but the robot's cell: the disc of radius 2 m.
   const KnowledgeMap open = knownMap(10.0, 10.0, {{0.0, 0.0, 10.0, 10.0}}, {});
-  EXPECT_NEAR(informationGain(open, {5.0, 5.0}, 2.0), M_PI * 4.0, 0.05 * M_PI * 4.0);
+  EXPECT_NEAR(informationGain(open, open.geometry().toCell(5.0, 5.0), 2.0), M_PI * 4.0,
+              0.05 * M_PI * 4.0);
   // Nothing unknown: nothing to gain.
   const KnowledgeMap known = knownMap(10.0, 10.0, {}, {});
-  EXPECT_DOUBLE_EQ(informationGain(known, {5.0, 5.0}, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(informationGain(known, known.geometry().toCell(5.0, 5.0), 2.0), 0.0);
   // A known wall ring at 1 m hides the unknown beyond it: only the unknown inside counts.
   const KnowledgeMap walled = knownMap(
       10.0, 10.0, {{0.0, 0.0, 10.0, 10.0}},
       {{3.9, 3.9, 6.1, 4.0}, {3.9, 6.0, 6.1, 6.1}, {3.9, 3.9, 4.0, 6.1}, {6.0, 3.9, 6.1, 6.1}});
-  EXPECT_LT(informationGain(walled, {5.0, 5.0}, 4.0), 4.5);
+  EXPECT_LT(informationGain(walled, walled.geometry().toCell(5.0, 5.0), 4.0), 4.5);
+}
+
+TEST(InformationGain, TheCacheRecomputesExactlyWhenCellsInRangeBecomeKnown) {
+  // 10 x 10 m, all unknown: a gain at (2, 2) with range 2 m.
+  KnowledgeMap map = knownMap(10.0, 10.0, {{0.0, 0.0, 10.0, 10.0}}, {});
+  const GridGeometry& g = map.geometry();
+  InformationGainCache cache;
+  cache.reset(2.0);
+  const Cell c = g.toCell(2.0, 2.0);
+  const double a = cache.gain(map, c);
+  EXPECT_DOUBLE_EQ(a, informationGain(map, c, 2.0));
+  EXPECT_EQ(cache.computed(), 1u);
+  // A cell far beyond reach becomes known: reused.
+  map.markFree(g.index(g.toCell(9.0, 9.0)));
+  EXPECT_DOUBLE_EQ(cache.gain(map, c), a);
+  EXPECT_EQ(cache.computed(), 1u);
+  // A cell within range becomes occupied: recomputed, and it equals a fresh computation.
+  for (double x = 2.5; x < 2.6; x += kRes) map.markOccupied(g.index(g.toCell(x, 2.0)));
+  const double b = cache.gain(map, c);
+  EXPECT_EQ(cache.computed(), 2u);
+  EXPECT_DOUBLE_EQ(b, informationGain(map, c, 2.0));
+  EXPECT_LT(b, a);
+}
+
+TEST(KnowledgeMap, TileCountsAreTheKnownCellsOfTheirTiles) {
+  const KnowledgeMap map = knownMap(3.0, 2.0, {{0.5, 0.5, 2.5, 1.5}}, {{0.0, 0.0, 0.3, 2.0}});
+  const GridGeometry& g = map.geometry();
+  const int t = 1 << KnowledgeMap::kTileShift;
+  for (int ty = 0; ty < map.tilesY(); ++ty) {
+    for (int tx = 0; tx < map.tilesX(); ++tx) {
+      std::uint64_t known = 0;
+      for (int y = ty * t; y < std::min(g.height, (ty + 1) * t); ++y)
+        for (int x = tx * t; x < std::min(g.width, (tx + 1) * t); ++x)
+          known += map.state(g.index({x, y})) != CellState::Unknown;
+      EXPECT_EQ(map.knownInTiles(tx, tx, ty, ty), known) << tx << "," << ty;
+    }
+  }
+  EXPECT_EQ(map.knownInTiles(-5, 1000, -5, 1000), map.freeCount() + map.occupiedCount());
 }
 
 // Whole runs.
