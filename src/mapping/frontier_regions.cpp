@@ -63,7 +63,7 @@ Cell nearestValidFrontierWithin(const KnowledgeMap& map, Cell from, int r) {
   long long best = r2;  // the largest squared distance still acceptable
   int best_dy = 0, best_dx = 0;
   Cell found{-1, -1};
-  const int shift = KnowledgeMap::kCandidateBlockShift;
+  const int shift = PassageMap::kBlockShift;
   for (int a = 0; a <= r && static_cast<long long>(a) * a <= best; ++a) {
     for (const int dy : {-a, a}) {
       if (a == 0 && dy > 0) break;
@@ -76,7 +76,7 @@ Cell nearestValidFrontierWithin(const KnowledgeMap& map, Cell from, int r) {
         const int x = from.x + dx;
         if (x < 0 || x >= g.width) continue;
         // Valid cells are candidates: skip the rest of a candidate block that holds none.
-        if (map.candidatesInBlock(x >> shift, y >> shift) == 0) {
+        if (map.passage().candidatesInBlock(x >> shift, y >> shift) == 0) {
           dx += ((x >> shift) << shift) + (1 << shift) - 1 - x;
           continue;
         }
@@ -86,10 +86,8 @@ Cell nearestValidFrontierWithin(const KnowledgeMap& map, Cell from, int r) {
           continue;
         const Cell c{x, y};
         const std::size_t i = g.index(c);
-        const std::uint8_t p = map.passage(i);
-        if ((p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) !=
-            KnowledgeMap::kPassFrontier)
-          continue;
+        const std::uint8_t p = map.passage()[i];
+        if (!PassageMap::isCandidate(p)) continue;
         if (map.isValidFrontier(i)) {
           best = d2;
           best_dy = dy, best_dx = dx;

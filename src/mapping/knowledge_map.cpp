@@ -42,12 +42,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   states_ = Grid<CellState>(geometry, CellState::Unknown);
   frontier_pos_.assign(n, kNoPos);
   near_obstacles_.assign((n + 63) / 64, 0);
-  passage_.assign(n, 0);
-  candidate_blocks_x_ = (geometry.width + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
-  candidate_blocks_y_ = (geometry.height + (1 << kCandidateBlockShift) - 1) >> kCandidateBlockShift;
-  candidate_count_.assign(
-      static_cast<std::size_t>(candidate_blocks_x_) * static_cast<std::size_t>(candidate_blocks_y_),
-      0);
+  passage_.reset(geometry.width, geometry.height);
 
   const double rc = config.robot_radius_m / geometry.resolution;
   radius2_cells_ = static_cast<int>(std::floor(rc * rc + 1e-9));
@@ -128,8 +123,9 @@ void KnowledgeMap::openBlock(std::uint32_t bx, std::uint32_t by) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
       if (states_[i] == CellState::Unknown && !obstacleWithinRadius(i))
-        passage_[i] = withCrossable(static_cast<std::uint8_t>(
-            (passage_[i] & (kPassFrontier | kPassRuleFailed)) | kPassThinCandidate));
+        passage_[i] = PassageMap::withCrossable(static_cast<std::uint8_t>(
+            (passage_[i] & (PassageMap::kFrontier | PassageMap::kRuleFailed)) |
+            PassageMap::kThinCandidate));
     }
   }
   // The block no longer makes the squares around it fully unknown: the frontier cells that
@@ -166,16 +162,17 @@ void KnowledgeMap::addFullNear(int bx, int by, int delta) {
 
 std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   // The rule-failed bit is a cache of isValidFrontier, kept as is.
-  std::uint8_t p = static_cast<std::uint8_t>((isFrontier(index) ? kPassFrontier : 0) |
-                                             (passage_[index] & kPassRuleFailed));
+  std::uint8_t p = static_cast<std::uint8_t>((isFrontier(index) ? PassageMap::kFrontier : 0) |
+                                             (passage_[index] & PassageMap::kRuleFailed));
   if (recomputeTraversable(index))
-    return withCrossable(static_cast<std::uint8_t>(p | kPassTraversable));
+    return PassageMap::withCrossable(static_cast<std::uint8_t>(p | PassageMap::kTraversable));
   if (states_[index] != CellState::Unknown || block_ == 0 || !recomputeNoObstacleNear(index))
-    return withCrossable(p);
+    return PassageMap::withCrossable(p);
   const Cell c = geometry_.cellAt(index);
   const int b = block_;
   const bool swept = recountUnknownInBlock(c.x / b, c.y / b) < b * b;
-  return withCrossable(static_cast<std::uint8_t>(swept ? p | kPassThinCandidate : p));
+  return PassageMap::withCrossable(
+      static_cast<std::uint8_t>(swept ? p | PassageMap::kThinCandidate : p));
 }
 
 void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
@@ -184,20 +181,19 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   // would right after adding them), so that the candidate counts stay near the valid
   // frontier.
   const bool rejected = rejectedQuickly(i, x, y);
-  passage_[i] = withCrossable(
-      static_cast<std::uint8_t>(passage_[i] | kPassFrontier | (rejected ? kPassRuleFailed : 0)));
+  passage_[i] = PassageMap::withCrossable(static_cast<std::uint8_t>(
+      passage_[i] | PassageMap::kFrontier | (rejected ? PassageMap::kRuleFailed : 0)));
   frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
   frontier_.push_back(i);
   if (!rejected) {
-    ++candidateCount(x, y);
-    ++candidate_total_;
+    passage_.addCandidate(x, y);
   }
 }
 
 void KnowledgeMap::reject(std::size_t i, int x, int y) const {
-  passage_[i] = withCrossable(static_cast<std::uint8_t>(passage_[i] | kPassRuleFailed));
-  --candidateCount(x, y);
-  --candidate_total_;
+  passage_[i] =
+      PassageMap::withCrossable(static_cast<std::uint8_t>(passage_[i] | PassageMap::kRuleFailed));
+  passage_.removeCandidate(x, y);
 }
 
 bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
@@ -239,17 +235,17 @@ void KnowledgeMap::rejectQuicklyIn(int x0, int x1, int y0, int y1) {
   x1 = std::min(geometry_.width - 1, x1), y1 = std::min(geometry_.height - 1, y1);
   if (x0 > x1 || y0 > y1) return;
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
-  const int side = 1 << kCandidateBlockShift;
+  const int side = 1 << PassageMap::kBlockShift;
   // Only candidate blocks that still hold candidates are read cell by cell.
-  for (int by = y0 >> kCandidateBlockShift; by <= y1 >> kCandidateBlockShift; ++by) {
-    for (int bx = x0 >> kCandidateBlockShift; bx <= x1 >> kCandidateBlockShift; ++bx) {
-      if (candidatesInBlock(bx, by) == 0) continue;
+  for (int by = y0 >> PassageMap::kBlockShift; by <= y1 >> PassageMap::kBlockShift; ++by) {
+    for (int bx = x0 >> PassageMap::kBlockShift; bx <= x1 >> PassageMap::kBlockShift; ++bx) {
+      if (passage_.candidatesInBlock(bx, by) == 0) continue;
       const int ya = std::max(y0, by * side), yb = std::min(y1, by * side + side - 1);
       const int xa = std::max(x0, bx * side), xb = std::min(x1, bx * side + side - 1);
       for (int y = ya; y <= yb; ++y) {
         const std::uint8_t* row = passage_.data() + static_cast<std::size_t>(y) * w;
         for (int x = xa; x <= xb; ++x) {
-          if ((row[x] & (kPassFrontier | kPassRuleFailed)) != kPassFrontier) continue;
+          if (!PassageMap::isCandidate(row[x])) continue;
           const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
           if (rejectedQuickly(i, x, y)) reject(i, x, y);
         }
@@ -259,13 +255,12 @@ void KnowledgeMap::rejectQuicklyIn(int x0, int x1, int y0, int y1) {
 }
 
 void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
-  if (!(passage_[i] & kPassRuleFailed)) {
-    --candidateCount(x, y);
-    --candidate_total_;
+  if (!(passage_[i] & PassageMap::kRuleFailed)) {
+    passage_.removeCandidate(x, y);
   }
   // The rule-failed bit only means something for frontier cells: both go.
-  passage_[i] =
-      withCrossable(static_cast<std::uint8_t>(passage_[i] & ~(kPassRuleFailed | kPassFrontier)));
+  passage_[i] = PassageMap::withCrossable(
+      static_cast<std::uint8_t>(passage_[i] & ~(PassageMap::kRuleFailed | PassageMap::kFrontier)));
   // Swap with the last entry: O(1), and the vector stays dense.
   const std::uint32_t p = frontier_pos_[i];
   const std::uint32_t last = frontier_.back();
@@ -282,9 +277,9 @@ inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
   countKnownInTile(x, y);
   // Free cells are never frontier cells: the frontier bits stay only until
   // fixFrontierAround removes the cell from the set, next.
-  passage_[i] =
-      withCrossable(static_cast<std::uint8_t>((obstacleWithinRadius(i) ? 0 : kPassTraversable) |
-                                              (passage_[i] & (kPassFrontier | kPassRuleFailed))));
+  passage_[i] = PassageMap::withCrossable(
+      static_cast<std::uint8_t>((obstacleWithinRadius(i) ? 0 : PassageMap::kTraversable) |
+                                (passage_[i] & (PassageMap::kFrontier | PassageMap::kRuleFailed))));
   if (block_ > 0) countKnownInBlock(x, y);
 }
 
@@ -381,10 +376,10 @@ void KnowledgeMap::stampObstacle(int x, int y) {
         // Only a cell with no obstacle near it yet can be traversable.
         blocked |= srow[xx] == CellState::Free;
         // A frontier cell with an obstacle this near fails the passable part of the rule.
-        if (pass_rule && (prow[xx] & (kPassFrontier | kPassRuleFailed)) == kPassFrontier)
+        if (pass_rule && PassageMap::isCandidate(prow[xx]))
           reject(off + static_cast<std::size_t>(xx), xx, yy);
         // An obstacle within the radius: neither traversable nor thin any more.
-        prow[xx] &= kPassFrontier | kPassRuleFailed;
+        prow[xx] &= PassageMap::kFrontier | PassageMap::kRuleFailed;
       }
     }
   };
@@ -621,7 +616,7 @@ std::uint32_t KnowledgeMap::unknownInBlocks(int bx0, int bx1, int by0, int by1) 
 
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
   if (frontier_pos_[index] == kNoPos) return false;
-  if (passage_[index] & kPassRuleFailed) return false;
+  if (passage_[index] & PassageMap::kRuleFailed) return false;
   // Both parts only turn false as cells become known, so a failure is final and cached (in
   // the passage byte, where the search reads it too).
   bool ok = !(config_.frontier.require_passable && obstacleWithinRadius(index));
@@ -645,7 +640,7 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
 }
 
 bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
-  if (candidate_total_ == 0) return false;  // valid cells are candidates
+  if (passage_.candidateTotal() == 0) return false;  // valid cells are candidates
   if (hint != nullptr && *hint < passage_.size() && isValidFrontier(*hint)) return true;
   for (const std::uint32_t i : frontier_) {
     if (!isValidFrontier(i)) continue;
@@ -673,12 +668,12 @@ int KnowledgeMap::unknownInBlock(int bx, int by) const {
 }
 
 int KnowledgeMap::recountCandidatesInBlock(int bx, int by) const {
-  const int side = 1 << kCandidateBlockShift;
+  const int side = 1 << PassageMap::kBlockShift;
   int n = 0;
   for (int y = by * side; y < std::min(geometry_.height, (by + 1) * side); ++y) {
     for (int x = bx * side; x < std::min(geometry_.width, (bx + 1) * side); ++x) {
       const std::size_t i = geometry_.index({x, y});
-      n += isFrontier(i) && !(passage_[i] & kPassRuleFailed) ? 1 : 0;
+      n += isFrontier(i) && !(passage_[i] & PassageMap::kRuleFailed) ? 1 : 0;
     }
   }
   return n;

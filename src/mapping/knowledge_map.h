@@ -7,6 +7,7 @@
 
 #include "grid/grid.h"
 #include "grid/parameter.h"
+#include "mapping/passage_map.h"
 #include "sensor/scanner.h"
 
 namespace exsim {
@@ -88,31 +89,9 @@ class KnowledgeMap {
   bool isTraversable(std::size_t index) const {
     return states_[index] == CellState::Free && !obstacleWithinRadius(index);
   }
-  /// The planner's view of a cell, kept up to date with every change (one byte per cell, so
-  /// the closest-frontier search reads one byte per neighbour): kPassTraversable for
-  /// isTraversable cells, kPassThinCandidate for unknown cells with no known obstacle within
-  /// the radius whose block is not fully unknown (thin unknown unless a valid frontier), else
-  /// 0; kPassFrontier is or-ed in for frontier cells (and the bits below).
-  std::uint8_t passage(std::size_t index) const { return passage_[index]; }
-  /// The passage bytes, row-major (for word-wide reads of a neighbourhood).
-  const std::uint8_t* passageData() const { return passage_.data(); }
-  static constexpr std::uint8_t kPassTraversable = 1;
-  static constexpr std::uint8_t kPassThinCandidate = 2;
-  static constexpr std::uint8_t kPassKindMask = 3;
-  static constexpr std::uint8_t kPassFrontier = 4;
-  /// The valid-frontier rule has failed for this frontier cell (it never passes again).
-  static constexpr std::uint8_t kPassRuleFailed = 8;
-  /// Traversable when planning across thin unknown, with no rule to ask: kPassTraversable, or
-  /// kPassThinCandidate and not a frontier cell the rule has not rejected (derived from the
-  /// bits above, kept with them).
-  static constexpr std::uint8_t kPassCrossable = 16;
-  /// 'p' with its kPassCrossable bit derived from its other bits.
-  static constexpr std::uint8_t withCrossable(std::uint8_t p) {
-    const unsigned kind = p & kPassKindMask;
-    const bool ask = (p & (kPassFrontier | kPassRuleFailed)) == kPassFrontier;
-    const bool crossable = kind == kPassTraversable || (kind == kPassThinCandidate && !ask);
-    return static_cast<std::uint8_t>((p & ~kPassCrossable) | (crossable ? kPassCrossable : 0));
-  }
+  /// The planner's view of each cell and the candidate frontier cells per block (see
+  /// PassageMap), kept up to date with every change.
+  const PassageMap& passage() const { return passage_; }
   /// passage() computed from scratch (for tests and validation builds).
   std::uint8_t recomputePassage(std::size_t index) const;
   /// True if a known occupied cell lies within the robot radius of 'index'.
@@ -130,21 +109,7 @@ class KnowledgeMap {
   /// valid cell found, so repeated calls are O(1) while that cell stays valid; failures are
   /// cached as in isValidFrontier, so a full pass costs one rule test per new frontier cell.
   bool anyValidFrontier(std::uint32_t* hint = nullptr) const;
-  /// Frontier cells are also counted per candidate block of 2^kCandidateBlockShift cells a
-  /// side: those the valid-frontier rule has not rejected yet (a superset of the valid ones),
-  /// so a search can bound its distance to the nearest valid frontier from below.
-  static constexpr int kCandidateBlockShift = 4;
-  /// Number of candidate blocks along x.
-  int candidateBlocksX() const { return candidate_blocks_x_; }
-  /// Number of candidate blocks along y.
-  int candidateBlocksY() const { return candidate_blocks_y_; }
-  /// Frontier cells in candidate block (bx, by) not rejected by the valid-frontier rule yet.
-  int candidatesInBlock(int bx, int by) const {
-    return candidate_count_[static_cast<std::size_t>(by) * candidate_blocks_x_ + bx];
-  }
-  /// Frontier cells not rejected by the valid-frontier rule yet, over the whole map.
-  std::size_t candidateTotal() const { return candidate_total_; }
-  /// candidatesInBlock counted from scratch (for tests).
+  /// PassageMap::candidatesInBlock counted from scratch (for tests).
   int recountCandidatesInBlock(int bx, int by) const;
   /// Side B of the unknown square of the valid-frontier rule; 0 when it is off. [Units: cells]
   int unknownSquareSideCells() const { return square_; }
@@ -205,11 +170,7 @@ class KnowledgeMap {
   void setOccupied(std::size_t i, int x, int y);
   void addFrontier(std::uint32_t i, int x, int y);
   void removeFrontier(std::uint32_t i, int x, int y);
-  std::uint16_t& candidateCount(int x, int y) const {
-    return candidate_count_[static_cast<std::size_t>(y >> kCandidateBlockShift) *
-                                candidate_blocks_x_ +
-                            static_cast<std::size_t>(x >> kCandidateBlockShift)];
-  }
+
   void stampObstacle(int x, int y);
   bool blockTest(int x, int y) const;
   bool squareTest(int x, int y) const;
@@ -233,15 +194,11 @@ class KnowledgeMap {
   // Position of each frontier cell in frontier_, kNoPos otherwise.
   std::vector<std::uint32_t> frontier_pos_;
   std::vector<std::uint32_t> frontier_;
-  // See candidatesInBlock(); isValidFrontier() decrements when it rejects a cell.
-  mutable std::vector<std::uint16_t> candidate_count_;
-  mutable std::size_t candidate_total_ = 0;
-  int candidate_blocks_x_ = 0, candidate_blocks_y_ = 0;
   // Bit i: a known obstacle within the radius of cell i. Bits, so that stampObstacle finds
   // the few cells of a row not flagged yet 64 at a time, and the flags stay in cache.
   std::vector<std::uint64_t> near_obstacles_;
-  // See passage(); isValidFrontier() records failures in it.
-  mutable std::vector<std::uint8_t> passage_;
+  // See passage(); isValidFrontier() records failures (and the candidate counts) in it.
+  mutable PassageMap passage_;
   // Cells that passed the exact square test, with the unknown-cell total of the blocks
   // covering the passing square then: while that total is unchanged (counts only fall), no
   // cell of the square became known, so the cell still passes without a rescan. The search,

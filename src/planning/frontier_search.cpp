@@ -35,7 +35,7 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   bool any = false;
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx)
-      if (map.candidatesInBlock(win.bx0 + bx, win.by0 + by) > 0) {
+      if (map.passage().candidatesInBlock(win.bx0 + bx, win.by0 + by) > 0) {
         out[static_cast<std::size_t>(by) * bw + bx] = 0;
         any = true;
       }
@@ -75,7 +75,7 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   // block less along each axis), and a goal is one step from its frontier cell; every step
   // costs at least kStepCostPerCell per cell of octile length. In scaled units, with D in
   // units of kOrth per block: B * D * 2377 / 2378 - (B + 1) * sqrt 2 * 2377, rounded down.
-  constexpr std::uint64_t kSide = std::uint64_t{1} << KnowledgeMap::kCandidateBlockShift;
+  constexpr std::uint64_t kSide = std::uint64_t{1} << PassageMap::kBlockShift;
   constexpr std::uint64_t kLoss =
       static_cast<std::uint64_t>((kSide + 1) * 1.4142135623730951 * (kStepCostPerCell - 1.0)) + 1;
   for (std::uint32_t& v : out) {
@@ -103,7 +103,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   view.allowed = allowed_goals;
   const GridGeometry& g = map.geometry();
   // No candidate anywhere: the plain search (it finds no goal; its field shows the component).
-  if (!config.bounded_search || !g.contains(robot_cell) || map.candidateTotal() == 0)
+  if (!config.bounded_search || !g.contains(robot_cell) || map.passage().candidateTotal() == 0)
     return closestGoal(view, robot_cell, radius_cells, res, ws);
 
   // The search starts from the robot's cell or, outside the C-space, from the traversable
@@ -113,15 +113,15 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
     start = view.nearestTraversable(robot_cell, radius_cells);
     if (start.x < 0) return closestGoal(view, robot_cell, radius_cells, res, ws);
   }
-  const int shift = KnowledgeMap::kCandidateBlockShift;
+  const int shift = PassageMap::kBlockShift;
   const int sbx = start.x >> shift, sby = start.y >> shift;
   // The blocks within 'r' blocks of the start's (clipped to the map).
   auto windowAround = [&](int r) {
     BlockWindow w;
     w.bx0 = std::max(0, sbx - r);
     w.by0 = std::max(0, sby - r);
-    w.width = std::min(map.candidateBlocksX() - 1, sbx + r) - w.bx0 + 1;
-    w.height = std::min(map.candidateBlocksY() - 1, sby + r) - w.by0 + 1;
+    w.width = std::min(map.passage().blocksX() - 1, sbx + r) - w.bx0 + 1;
+    w.height = std::min(map.passage().blocksY() - 1, sby + r) - w.by0 + 1;
     return w;
   };
   std::vector<std::uint32_t>& bounds = ws.goalBounds();
@@ -171,8 +171,9 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                       static_cast<std::size_t>(win.by0 + by) * stride + win.bx0));
     }
     ~MapBounds() { clear(); }
-  } map_bounds{ws.mapBlockBounds(), static_cast<std::size_t>(map.candidateBlocksX())};
-  const std::size_t n_blocks = map_bounds.stride * static_cast<std::size_t>(map.candidateBlocksY());
+  } map_bounds{ws.mapBlockBounds(), static_cast<std::size_t>(map.passage().blocksX())};
+  const std::size_t n_blocks =
+      map_bounds.stride * static_cast<std::size_t>(map.passage().blocksY());
   if (map_bounds.all.size() != n_blocks) map_bounds.all.assign(n_blocks, kUnreachedDistance);
   std::size_t settled = 0;
   // Enough attempts for the bound to outgrow any map (1.5^24 > 16,000), so the plain search

@@ -163,11 +163,11 @@ bool isThinUnknown(const KnowledgeMap& map, std::size_t index);
 /// passage() byte; a valid-frontier check only for thin candidates on the frontier.
 inline bool plannerTraversable(const KnowledgeMap& map, std::size_t index,
                                bool cross_thin_unknown) {
-  const std::uint8_t p = map.passage(index);
-  const std::uint8_t kind = p & KnowledgeMap::kPassKindMask;
-  if (kind == KnowledgeMap::kPassTraversable) return true;
-  if (kind != KnowledgeMap::kPassThinCandidate || !cross_thin_unknown) return false;
-  if (p & KnowledgeMap::kPassCrossable) return true;
+  const std::uint8_t p = map.passage()[index];
+  const std::uint8_t kind = PassageMap::kind(p);
+  if (kind == PassageMap::kTraversable) return true;
+  if (kind != PassageMap::kThinCandidate || !cross_thin_unknown) return false;
+  if (p & PassageMap::kCrossable) return true;
   // A thin candidate that is not crossable is a frontier cell the rule must be asked about:
   // a valid frontier is a goal, never a cell to walk through.
   return !map.isValidFrontier(index);
@@ -182,10 +182,10 @@ struct BlockWindow {
 /// Search view over a KnowledgeMap: traversable = plannerTraversable, goal = valid frontier.
 struct KnowledgeMapView {
   KnowledgeMapView(const KnowledgeMap& m, bool cross)
-      : map(&m), cross_thin_unknown(cross), passage(m.passageData()) {}
+      : map(&m), cross_thin_unknown(cross), passage(m.passage().data()) {}
   const KnowledgeMap* map;
   bool cross_thin_unknown;
-  /// map->passageData(), read directly by the fast paths below.
+  /// map->passage().data(), read directly by the fast paths below.
   const std::uint8_t* passage;
   int width() const { return map->geometry().width; }
   int height() const { return map->geometry().height; }
@@ -205,16 +205,14 @@ struct KnowledgeMapView {
   const std::uint8_t* allowed = nullptr;
   bool beyondBound(int x, int y, std::uint64_t d) const {
     if (goal_bounds == nullptr) return false;
-    const std::size_t b =
-        static_cast<std::size_t>(y >> KnowledgeMap::kCandidateBlockShift) * bounds_stride +
-        static_cast<std::size_t>(x >> KnowledgeMap::kCandidateBlockShift);
+    const std::size_t b = static_cast<std::size_t>(y >> PassageMap::kBlockShift) * bounds_stride +
+                          static_cast<std::size_t>(x >> PassageMap::kBlockShift);
     return d + goal_bounds[b] > limit;
   }
   bool goal(std::size_t i) const {
-    const std::uint8_t p = map->passage(i);
-    return (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
-               KnowledgeMap::kPassFrontier &&
-           (allowed == nullptr || allowed[i] != 0) && map->isValidFrontier(i);
+    const std::uint8_t p = map->passage()[i];
+    return PassageMap::isCandidate(p) && (allowed == nullptr || allowed[i] != 0) &&
+           map->isValidFrontier(i);
   }
   Cell nearestTraversable(Cell from, int max_radius_cells) const {
     return map->nearestTraversable(from, max_radius_cells);
@@ -231,7 +229,7 @@ struct KnowledgeMapView {
     std::memcpy(&up, p - w - 1, 4);
     std::memcpy(&mid, p - 1, 4);
     std::memcpy(&down, p + w - 2, 4);
-    constexpr std::uint32_t X = KnowledgeMap::kPassCrossable;
+    constexpr std::uint32_t X = PassageMap::kCrossable;
     if constexpr (std::endian::native == std::endian::little) {
       const std::uint32_t all = up & (down >> 8) & (mid | X << 8);
       return (all & (X | X << 8 | X << 16)) == (X | X << 8 | X << 16);
@@ -252,11 +250,7 @@ struct KnowledgeMapView {
       struct Table {
         std::uint8_t ask[16];
       } t{};
-      for (unsigned p = 0; p < 16; ++p)
-        t.ask[p] = (p & (KnowledgeMap::kPassFrontier | KnowledgeMap::kPassRuleFailed)) ==
-                           KnowledgeMap::kPassFrontier
-                       ? 1
-                       : 0;
+      for (unsigned p = 0; p < 16; ++p) t.ask[p] = PassageMap::isCandidate(p) ? 1 : 0;
       return t;
     }();
     unsigned p[8];
@@ -268,9 +262,9 @@ struct KnowledgeMapView {
     }
     // Open space, the common case: every neighbour traversable (kind bits 01; across thin
     // unknown: crossable, which slivers between beams are too). Such cells are never goals.
-    const bool open = cross_thin_unknown ? (all & KnowledgeMap::kPassCrossable) != 0
-                                         : (all & KnowledgeMap::kPassTraversable) &&
-                                               !(any & KnowledgeMap::kPassThinCandidate);
+    const bool open = cross_thin_unknown
+                          ? (all & PassageMap::kCrossable) != 0
+                          : (all & PassageMap::kTraversable) && !(any & PassageMap::kThinCandidate);
     if (open) {
       traversable = 0xFFu;
       goal = 0;
@@ -278,9 +272,9 @@ struct KnowledgeMapView {
     }
     unsigned t = 0, ask = 0;
     for (int k = 0; k < 8; ++k) {
-      const bool trav = cross_thin_unknown ? (p[k] & KnowledgeMap::kPassCrossable) != 0
-                                           : (p[k] & KnowledgeMap::kPassKindMask) ==
-                                                 KnowledgeMap::kPassTraversable;
+      const bool trav = cross_thin_unknown ? (p[k] & PassageMap::kCrossable) != 0
+                                           : PassageMap::kind(static_cast<std::uint8_t>(p[k])) ==
+                                                 PassageMap::kTraversable;
       t |= static_cast<unsigned>(trav) << k;
       ask |= static_cast<unsigned>(kAsk.ask[p[k] & 15u]) << k;
     }
@@ -292,8 +286,8 @@ struct KnowledgeMapView {
       if (map->isValidFrontier(n)) {
         // A valid frontier cell is never crossed; outside the allowed cells it is no goal.
         if (allowed == nullptr || allowed[n] != 0) g |= 1u << k;
-      } else if (cross_thin_unknown && (map->passage(n) & KnowledgeMap::kPassKindMask) ==
-                                           KnowledgeMap::kPassThinCandidate) {
+      } else if (cross_thin_unknown &&
+                 PassageMap::kind(map->passage()[n]) == PassageMap::kThinCandidate) {
         t |= 1u << k;  // a thin candidate that is no valid frontier: thin unknown
       }
     }

@@ -97,20 +97,20 @@ void expectConsistent(const KnowledgeMap& m) {
     ASSERT_EQ(m.isFrontier(i),
               std::binary_search(inc.begin(), inc.end(), static_cast<std::uint32_t>(i)));
     ASSERT_EQ(m.isTraversable(i), m.recomputeTraversable(i)) << "cell " << i;
-    ASSERT_EQ(int{m.passage(i)}, int{m.recomputePassage(i)}) << "cell " << i;
+    ASSERT_EQ(int{m.passage()[i]}, int{m.recomputePassage(i)}) << "cell " << i;
   }
   for (int by = 0; by < m.blocksY(); ++by)
     for (int bx = 0; bx < m.blocksX(); ++bx)
       ASSERT_EQ(m.unknownInBlock(bx, by), m.recountUnknownInBlock(bx, by));
   auto expectCandidateCounts = [&m] {
     std::size_t total = 0;
-    for (int by = 0; by < m.candidateBlocksY(); ++by)
-      for (int bx = 0; bx < m.candidateBlocksX(); ++bx) {
-        ASSERT_EQ(m.candidatesInBlock(bx, by), m.recountCandidatesInBlock(bx, by))
+    for (int by = 0; by < m.passage().blocksY(); ++by)
+      for (int bx = 0; bx < m.passage().blocksX(); ++bx) {
+        ASSERT_EQ(m.passage().candidatesInBlock(bx, by), m.recountCandidatesInBlock(bx, by))
             << "candidate block " << bx << "," << by;
-        total += static_cast<std::size_t>(m.candidatesInBlock(bx, by));
+        total += static_cast<std::size_t>(m.passage().candidatesInBlock(bx, by));
       }
-    EXPECT_EQ(m.candidateTotal(), total);
+    EXPECT_EQ(m.passage().candidateTotal(), total);
   };
   expectCandidateCounts();
   for (std::uint32_t f : inc) ASSERT_EQ(m.isValidFrontier(f), referenceValid(m, f)) << "cell " << f;

@@ -1,0 +1,13 @@
+#include "mapping/passage_map.h"
+
+namespace exsim {
+
+void PassageMap::reset(int width, int height) {
+  bytes_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  blocks_x_ = (width + (1 << kBlockShift) - 1) >> kBlockShift;
+  blocks_y_ = (height + (1 << kBlockShift) - 1) >> kBlockShift;
+  counts_.assign(static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_), 0);
+  total_ = 0;
+}
+
+}  // namespace exsim
