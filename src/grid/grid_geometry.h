@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -64,6 +65,20 @@ inline int isqrtFloor(long long v) {
   while (h * h > v) --h;
   while ((h + 1) * (h + 1) <= v) ++h;
   return static_cast<int>(h);
+}
+
+/// Calls f(index) for every cell of the grid within 'radius_cells' of cell 'c' (centre
+/// distance: dx^2 + dy^2 <= radius_cells^2), row by row.
+template <class F>
+void forEachCellInDisc(const GridGeometry& g, Cell c, int radius_cells, F&& f) {
+  const long long r2 = static_cast<long long>(radius_cells) * radius_cells;
+  for (int dy = -radius_cells; dy <= radius_cells; ++dy) {
+    const int y = c.y + dy;
+    if (y < 0 || y >= g.height) continue;
+    const int hw = isqrtFloor(r2 - static_cast<long long>(dy) * dy);
+    for (int x = std::max(0, c.x - hw); x <= std::min(g.width - 1, c.x + hw); ++x)
+      f(g.index({x, y}));
+  }
 }
 
 }  // namespace exsim

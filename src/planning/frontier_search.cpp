@@ -94,11 +94,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                      const FrontierSearchHint* hint,
                                      const std::uint8_t* allowed_goals) {
   const double res = map.geometry().resolution;
-  // Twice the robot radius: the robot pushed against a newly seen obstacle is at most one
-  // radius from the C-space border, so this finds a start whenever one sensibly exists.
-  const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
-                                                             : 2.0 * map.config().robot_radius_m;
-  const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
+  const int radius_cells = startSearchRadiusCells(map, config);
   KnowledgeMapView view(map, config.cross_thin_unknown);
   view.allowed = allowed_goals;
   const GridGeometry& g = map.geometry();
@@ -277,13 +273,19 @@ struct CellGoalView {
 
 }  // namespace
 
+int startSearchRadiusCells(const KnowledgeMap& map, const FrontierSearchConfig& config) {
+  // Twice the robot radius: the robot pushed against a newly seen obstacle is at most one
+  // radius from the C-space border, so this finds a start whenever one sensibly exists.
+  const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
+                                                             : 2.0 * map.config().robot_radius_m;
+  return static_cast<int>(std::ceil(radius_m / map.geometry().resolution));
+}
+
 FrontierSearchResult pathToCell(const KnowledgeMap& map, Cell robot_cell, Cell target,
                                 DijkstraWorkspace& ws, const FrontierSearchConfig& config) {
   const GridGeometry& g = map.geometry();
   const double res = g.resolution;
-  const double radius_m = config.start_search_radius_m > 0.0 ? config.start_search_radius_m
-                                                             : 2.0 * map.config().robot_radius_m;
-  const int radius_cells = static_cast<int>(std::ceil(radius_m / res));
+  const int radius_cells = startSearchRadiusCells(map, config);
   if (!g.contains(target)) {
     FrontierSearchResult r;
     r.robot_cell = r.start = robot_cell;

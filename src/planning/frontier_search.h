@@ -54,6 +54,10 @@ struct FrontierSearchConfig {
   bool bounded_search = true;
 };
 
+/// How far, in cells, a search looks for a traversable start when the robot's own cell is not
+/// (config.start_search_radius_m, or twice the robot radius when that is 0).
+int startSearchRadiusCells(const KnowledgeMap& map, const FrontierSearchConfig& config);
+
 /// Where the previous search from nearby ended: its start and goal distance bound the next
 /// search's first attempt.
 struct FrontierSearchHint {

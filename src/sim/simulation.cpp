@@ -279,10 +279,7 @@ Cell Simulation::planStart() const {
   if (!g.contains(robot)) return {-1, -1};
   if (plannerTraversable(knowledge_, g.index(robot), config_.search.cross_thin_unknown))
     return robot;
-  const double radius_m = config_.search.start_search_radius_m > 0.0
-                              ? config_.search.start_search_radius_m
-                              : 2.0 * knowledge_.config().robot_radius_m;
-  return knowledge_.nearestTraversable(robot, static_cast<int>(std::ceil(radius_m / g.resolution)));
+  return knowledge_.nearestTraversable(robot, startSearchRadiusCells(knowledge_, config_.search));
 }
 
 void Simulation::adopt(const FrontierSearchResult& r, Cell frontier, ReplanReason reason) {
@@ -494,15 +491,9 @@ void Simulation::abandon(Cell target, const std::string& why) {
 }
 
 std::size_t Simulation::knownInDisc(Cell c, int rc) const {
-  const GridGeometry& g = knowledge_.geometry();
   std::size_t n = 0;
-  for (int dy = -rc; dy <= rc; ++dy) {
-    const int y = c.y + dy;
-    if (y < 0 || y >= g.height) continue;
-    const int hw = isqrtFloor(static_cast<long long>(rc) * rc - static_cast<long long>(dy) * dy);
-    for (int x = std::max(0, c.x - hw); x <= std::min(g.width - 1, c.x + hw); ++x)
-      n += knowledge_.state(g.index({x, y})) != CellState::Unknown;
-  }
+  forEachCellInDisc(knowledge_.geometry(), c, rc,
+                    [&](std::size_t i) { n += knowledge_.state(i) != CellState::Unknown; });
   return n;
 }
 
@@ -530,16 +521,8 @@ void Simulation::rebuildGoalAllowed() {
     goal_allowed_.assign(g.size(), 1);
   else
     goal_allowed_ = in_area_;
-  for (const Barred& b : blacklist_) {
-    const int rc = b.radius_cells;
-    for (int dy = -rc; dy <= rc; ++dy) {
-      const int y = b.cell.y + dy;
-      if (y < 0 || y >= g.height) continue;
-      const int hw = isqrtFloor(static_cast<long long>(rc) * rc - static_cast<long long>(dy) * dy);
-      for (int x = std::max(0, b.cell.x - hw); x <= std::min(g.width - 1, b.cell.x + hw); ++x)
-        goal_allowed_[g.index({x, y})] = 0;
-    }
-  }
+  for (const Barred& b : blacklist_)
+    forEachCellInDisc(g, b.cell, b.radius_cells, [&](std::size_t i) { goal_allowed_[i] = 0; });
 }
 
 void Simulation::trackGoalProgress() {
