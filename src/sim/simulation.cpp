@@ -374,7 +374,9 @@ void Simulation::plan(ReplanReason reason) {
     if (last_plan_.found) adopt(last_plan_, last_plan_.frontier, reason);
   } else {
     // Goals that cannot be reached are given up one by one and the selector asked again.
-    for (int attempt = 0; attempt < 16 && !has_goal_; ++attempt) {
+    constexpr int kSelectorAttempts = 16;
+    int abandoned = 0;
+    for (int attempt = 0; attempt < kSelectorAttempts && !has_goal_; ++attempt) {
       SimGoalContext ctx(knowledge_, pose_, time_s_, robot_cell, start,
                          allowed == nullptr ? nullptr : &goal_allowed_, gain_cache_,
                          config_.search.cross_thin_unknown, distance_field_, rng_, runClosest);
@@ -384,7 +386,11 @@ void Simulation::plan(ReplanReason reason) {
         last_plan_ = closest;
         status = closest.status;
       }
-      if (!goal) break;
+      if (!goal) {
+        // The selector sees nothing left that it may pick: exploration is complete for it.
+        status = FrontierSearchStatus::NoReachableFrontier;
+        break;
+      }
       const Cell frontier = goal->frontier.value_or(goal->cell);
       if (!(ctx.searchedClosest() && closest.found && closest.goal == goal->cell)) {
         // Not the search's own goal: plan to it.
@@ -407,6 +413,20 @@ void Simulation::plan(ReplanReason reason) {
         abandon(frontier, "unreachable");
         allowed = goal_allowed_.empty() ? nullptr : goal_allowed_.data();
         status = FrontierSearchStatus::NoReachableFrontier;
+        ++abandoned;
+      }
+    }
+    // The selector chose goals no plan reaches (a straight-line choice behind walls, say)
+    // until it gave up or ran out of attempts: the run must not end while a reachable
+    // frontier remains (the barred discs may hide one), so go to the closest one.
+    if (abandoned > 0 && !has_goal_) {
+      last_plan_ = runClosest();
+      status = last_plan_.status;
+      if (last_plan_.found) {
+        events_.push_back({time_s_, "replan",
+                           std::string(replanReasonName(reason)) +
+                               " selector's goals unreachable: closest frontier"});
+        adopt(last_plan_, last_plan_.frontier, reason);
       }
     }
   }

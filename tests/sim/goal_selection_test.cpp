@@ -326,6 +326,53 @@ TEST(GoalSelectionRuns, AnUnreachableGoalIsAbandonedAndTheRunCompletes) {
   EXPECT_EQ(r.metrics.contacts, 0);
 }
 
+// A selector that prefers unreachable goals (cells just inside the outer wall, all around it,
+// a new one each time), and only once none is left the closest frontier: after 16 unreachable
+// goals in one decision the simulation must go to the closest reachable frontier itself.
+class UnreachableGoalsSelector final : public GoalSelector {
+ public:
+  std::optional<Goal> choose(GoalContext& ctx) override {
+    const GridGeometry& g = ctx.knowledge().geometry();
+    for (int x = 1; x < g.width - 1; ++x) {
+      for (const Cell c : {Cell{x, 1}, Cell{x, g.height - 2}})
+        if (ctx.allowed(c)) return Goal{c, c};
+    }
+    for (int y = 1; y < g.height - 1; ++y) {
+      for (const Cell c : {Cell{1, y}, Cell{g.width - 2, y}})
+        if (ctx.allowed(c)) return Goal{c, c};
+    }
+    const FrontierSearchResult& r = ctx.closestFrontier();
+    if (!r.found) return std::nullopt;
+    return Goal{r.goal, r.frontier};
+  }
+};
+
+TEST(GoalSelectionRuns, ASelectorOfUnreachableGoalsStillExploresTheMap) {
+  StrategyRegistry& reg = strategyRegistry();
+  if (!reg.contains("test-always-unreachable")) {
+    StrategyInfo info;
+    info.id = "test-always-unreachable";
+    info.description = "tests: every goal unreachable";
+    info.selector = "test-always-unreachable";
+    info.timing = {true, false};
+    reg.addSelector(
+        info, [](const StrategyParams&) { return std::make_unique<UnreachableGoalsSelector>(); });
+  }
+  SimConfig config;
+  auto w = simpleWorld();
+  const Pose2 start = startForSeed(*w, config, 1);
+  const RunResult r = runExploration(w, config, "test-always-unreachable", start);
+  const RunResult closest = runExploration(w, config, "ssrg", start);
+  EXPECT_EQ(r.status, RunStatus::Complete);
+  EXPECT_EQ(r.metrics.contacts, 0);
+  EXPECT_GE(r.metrics.goals_abandoned, 16);
+  EXPECT_GT(r.metrics.coverage, 0.95 * closest.metrics.coverage);
+  bool fell_back = false;
+  for (const RunEvent& e : r.events)
+    fell_back |= e.kind == "replan" && e.detail.find("closest frontier") != std::string::npos;
+  EXPECT_TRUE(fell_back);
+}
+
 TEST(GoalSelectionRuns, NoProgressAbandonsTheGoalAndTheRunStillCompletes) {
   SimConfig config;
   config.exploration.goal_no_progress_s = 1.0;  // absurdly impatient: goals are given up
