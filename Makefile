@@ -6,7 +6,7 @@ FUZZ_S ?= 60
 # What the format and tidy checks read: every C++ file of ours.
 FORMAT_FILES = $(shell find src tests bench fuzz -name '*.cpp' -o -name '*.h')
 
-.PHONY: deps build build-asan build-fuzz test test-release test-asan test-fuzz fuzz \
+.PHONY: deps build build-cli build-asan build-fuzz test test-release test-asan test-fuzz fuzz \
         check-format check-tidy run bench format clean
 
 deps:
@@ -15,6 +15,11 @@ deps:
 build: deps
 	cmake --preset release >/dev/null
 	cmake --build --preset release -j $(JOBS)
+
+# Only what the main job needs: the exsim CLI and its libraries (no tests, no benchmarks).
+build-cli: deps
+	cmake --preset release >/dev/null
+	cmake --build --preset release -j $(JOBS) --target exsim
 
 build-asan: deps
 	cmake --preset asan >/dev/null
@@ -50,7 +55,7 @@ check-tidy: build
 test: test-release test-asan test-fuzz check-format check-tidy
 
 # The main job: the paper's experiment on the bundled maps, with figures and a report.
-run: build
+run: build-cli
 	$(EXSIM) bench configs/paper.yaml --out results/paper
 	$(EXSIM) report results/paper
 	@echo "exsim: results in results/paper (figures in results/paper/figures, report in results/paper/report.md)"
