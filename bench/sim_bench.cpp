@@ -1,5 +1,6 @@
 // Real-time factor of whole explorations: issue 5's speed target is >= 1000x on one core for
-// every strategy on office-cluttered at 1 cm. Each iteration explores the map once from the
+// the paper's strategies on office-cluttered at 1 cm (issue 19: 3000x, and 1000x for the
+// baselines). Each iteration explores the map once from the
 // start of seed 1 (the same start for every strategy). Counters: simulated seconds per wall
 // second, and the share of the wall time spent in planning (the rest is the per-tick work:
 // beam, map update, guard, control). 'simple' is the small-map baseline of the same run.
@@ -51,6 +52,21 @@ BENCHMARK_CAPTURE(BM_Explore, office_cluttered_crs, "office-cluttered", "crs")
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Explore, office_cluttered_cr, "office-cluttered", "cr")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+// The literature's baselines (issue 15) on the same start: their decisions flood the path
+// distance field and cast gain rays, so they are slower than the paper's four.
+BENCHMARK_CAPTURE(BM_Explore, office_cluttered_nearest_euclid, "office-cluttered", "nearest-euclid")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Explore, office_cluttered_info_gain, "office-cluttered", "info-gain")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Explore, office_cluttered_cost_utility, "office-cluttered", "cost-utility")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Explore, office_cluttered_random_frontier, "office-cluttered",
+                  "random-frontier")
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
