@@ -18,10 +18,10 @@ namespace exsim {
 
 /// Limits and bookkeeping of one run.
 struct RunLimits {
-  /// A run still exploring at this simulated time ends with status "timeout". Two hours: the
-  /// paper's strategies explore a 150 x 100 m campus in about 20 minutes, the random-frontier
-  /// floor in about 90. [Limit: > 0] [Units: s]
-  double time_limit_s = 7200.0;
+  /// A run still exploring at this simulated time ends with status "timeout". Four hours: the
+  /// paper's strategies explore a 150 x 100 m campus in 35-45 minutes, the random-frontier
+  /// floor in about two hours; broken runs end "stuck" long before. [Limit: > 0] [Units: s]
+  double time_limit_s = 14400.0;
   /// A run that neither learns a new cell nor moves 0.25 m for this long ends "stuck". [Limit: > 0]
   /// [Units: s]
   double stuck_time_s = 120.0;

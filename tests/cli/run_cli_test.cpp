@@ -156,7 +156,7 @@ TEST(ConfigCli, PrintsEveryKeyAndReadsItBack) {
   EXPECT_EQ(back.out, r.out);
   // Numbers as a person writes them: whole numbers in full, never "3e+01".
   EXPECT_NE(r.out.find("max_range_m: 30  #"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("time_limit_s: 7200  #"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time_limit_s: 14400  #"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stuck_time_s: 120  #"), std::string::npos) << r.out;
   for (std::size_t at = r.out.find("e+"); at != std::string::npos; at = r.out.find("e+", at + 1)) {
     const std::size_t bol = r.out.rfind('\n', at) + 1;
