@@ -215,6 +215,7 @@ class PySim {
       if (!r.timeline.empty()) {
         r.metrics.coverage = r.timeline.back().coverage;
         r.metrics.swept_coverage = r.timeline.back().swept_coverage;
+        r.metrics.coverage_reachable = r.timeline.back().coverage_reachable;
       }
     }
     return r;

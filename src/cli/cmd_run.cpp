@@ -15,6 +15,26 @@
 
 namespace exsim::cli {
 
+namespace {
+
+// Doors narrower than the robot: say so, so that a low coverage is not read as a failure.
+void noteSmallReachableArea(const World& world, const Pose2& start, const RunMetrics& m) {
+  const GridGeometry& g = world.truth.geometry();
+  const Cell c = g.toCell(start.x, start.y);
+  if (!g.contains(c) || world.component.at(c) < 0) return;
+  const double free_m2 =
+      static_cast<double>(world.component_size[static_cast<std::size_t>(world.component.at(c))]) *
+      g.resolution * g.resolution;
+  if (m.reachable_area_m2 < kSmallReachableShare * free_m2) {
+    std::fprintf(stderr,
+                 "exsim: note: the robot can see only %.0f of the %.0f m^2 free around its start "
+                 "(%.0f %%: openings narrower than the robot); coverage_reachable counts that\n",
+                 m.reachable_area_m2, free_m2, 100.0 * m.reachable_area_m2 / free_m2);
+  }
+}
+
+}  // namespace
+
 void addRunCommands(CLI::App& app) {
   struct RunArgs {
     std::string map, strategy, start, config, out, snapshot, area;
@@ -65,6 +85,7 @@ void addRunCommands(CLI::App& app) {
     while (sim.step()) {
     }
     RunResult result = sim.result();
+    noteSmallReachableArea(*world, pose, result.metrics);
     if (!args->snapshot.empty()) {
       std::vector<Vec2> trail;
       for (const auto& s : result.trajectory) trail.push_back({s.pose.x, s.pose.y});

@@ -91,7 +91,8 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
-        "max_wheel_speed_mps,beams,planning_wall_s,wall_s\n";
+        "max_wheel_speed_mps,beams,reachable_area_m2,coverage_reachable,t50_s,t90_s,t99_s,"
+        "path_50_m,path_90_m,path_99_m,planning_wall_s,wall_s\n";
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
     const RunMetrics& m = r.metrics;
@@ -102,8 +103,12 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
        << ',' << f6(m.coverage) << ',' << f6(m.swept_coverage) << ',' << m.stops << ',' << m.replans
        << ',' << m.fallbacks << ',' << m.contacts << ',' << m.holds << ',' << f6(m.time_held_s)
        << ',' << f6(m.time_stopped_s) << ',' << f6(m.time_driving_s) << ',' << f6(m.time_turning_s)
-       << ',' << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.planning_wall_s) << ','
-       << f6(m.wall_s) << '\n';
+       << ',' << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.reachable_area_m2)
+       << ',' << f6(m.coverage_reachable);
+    // A level never reached is an empty cell (null in run.json).
+    for (const auto& t : m.t_coverage_s) os << ',' << (t ? f6(*t) : std::string());
+    for (const auto& p : m.path_coverage_m) os << ',' << (p ? f6(*p) : std::string());
+    os << ',' << f6(m.planning_wall_s) << ',' << f6(m.wall_s) << '\n';
   }
   return os.str();
 }

@@ -60,6 +60,15 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["explored_area_m2"] = m.explored_area_m2;
   j["coverage"] = m.coverage;
   j["swept_coverage"] = m.swept_coverage;
+  j["reachable_area_m2"] = m.reachable_area_m2;
+  j["coverage_reachable"] = m.coverage_reachable;
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+  };
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("t") + kCoverageLevelNames[k] + "_s"] = opt(m.t_coverage_s[k]);
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("path_") + kCoverageLevelNames[k] + "_m"] = opt(m.path_coverage_m[k]);
   j["stops"] = m.stops;
   j["replans"] = m.replans;
   nlohmann::ordered_json reasons;
@@ -115,10 +124,12 @@ void writeRunDirectory(const std::string& dir, const RunResult& r, const SimConf
   }
   writeFileAtomically(dir + "/trajectory.csv", traj.str());
   std::ostringstream tl;
-  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage\n";
+  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage,"
+        "coverage_reachable\n";
   for (const auto& s : r.timeline) {
     tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
-       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << '\n';
+       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << ','
+       << num(s.coverage_reachable) << '\n';
   }
   writeFileAtomically(dir + "/timeline.csv", tl.str());
   std::ostringstream ev;
@@ -272,6 +283,16 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.explored_area_m2 = j.at("explored_area_m2").get<double>();
     m.coverage = j.at("coverage").get<double>();
     m.swept_coverage = j.value("swept_coverage", m.coverage);
+    m.reachable_area_m2 = j.value("reachable_area_m2", 0.0);
+    m.coverage_reachable = j.value("coverage_reachable", 0.0);
+    auto opt = [&](const std::string& key) -> std::optional<double> {
+      if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
+      return j.at(key).get<double>();
+    };
+    for (std::size_t k = 0; k < kCoverageLevels.size(); ++k) {
+      m.t_coverage_s[k] = opt(std::string("t") + kCoverageLevelNames[k] + "_s");
+      m.path_coverage_m[k] = opt(std::string("path_") + kCoverageLevelNames[k] + "_m");
+    }
     m.stops = wholeNumber<int>(path, j.at("stops"), "stops");
     m.replans = wholeNumber<int>(path, j.at("replans"), "replans");
     for (int i = 0; i < kReplanReasonCount; ++i) {
@@ -303,6 +324,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
       const auto num = [&](std::size_t k) { return csvDouble(timeline, row, k); };
       TimelineSample t{num(0), num(1), num(2), num(3), csvCount(timeline, row, 4)};
       t.swept_coverage = row.cells.size() > 5 ? num(5) : t.coverage;
+      t.coverage_reachable = row.cells.size() > 6 ? num(6) : 0.0;
       r.timeline.push_back(t);
     }
     const std::string trajectory = run_dir + "/trajectory.csv";

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ const char* robotModeName(RobotMode mode);
 /// Replan reasons, indexed by ReplanReason.
 inline constexpr int kReplanReasonCount = 8;
 
+/// The levels of coverage_reachable whose first time is reported (t50_s, t90_s, t99_s).
+inline constexpr std::array<double, 3> kCoverageLevels = {0.50, 0.90, 0.99};
+/// Their names in run.json and runs.csv: t<name>_s, path_<name>_m.
+inline constexpr std::array<const char*, 3> kCoverageLevelNames = {"50", "90", "99"};
+
 /// The numbers a run reports (SPEC 8).
 struct RunMetrics {
   /// Integrated motion of the axle midpoint. [Units: m]
@@ -38,6 +44,16 @@ struct RunMetrics {
   /// square) holding at least one known cell. Between 1 degree beams single cells stay unknown;
   /// at the robot's scale they are explored, and this measures it.
   double swept_coverage = 0.0;
+  /// The reachable observable area (sim/reachable.h): free cells the scanner could see from
+  /// the robot's reachable C-space component of the start (inside the exploration area, if
+  /// any). [Units: m^2]
+  double reachable_area_m2 = 0.0;
+  /// Known free cells of the reachable observable area over its cells.
+  double coverage_reachable = 0.0;
+  /// Simulated time and path length when coverage_reachable first reached each of
+  /// kCoverageLevels; empty if it never did. [Units: s, m]
+  std::array<std::optional<double>, 3> t_coverage_s{};
+  std::array<std::optional<double>, 3> path_coverage_m{};
   /// Stop-and-scan halts at goals (the initial scan is not counted).
   int stops = 0;
   /// Plans made, in total and per reason (index: ReplanReason).
@@ -89,6 +105,7 @@ struct TimelineSample {
   double coverage = 0.0;
   std::size_t frontier_cells = 0;
   double swept_coverage = 0.0;
+  double coverage_reachable = 0.0;
 };
 
 /// One row of events.csv.

@@ -137,6 +137,14 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
     }
     goal_allowed_ = in_area_;
   }
+  reachable_ =
+      world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
+  in_observable_ = reachable_->observable;
+  if (!in_area_.empty()) {
+    for (std::size_t i = 0; i < in_observable_.size(); ++i) in_observable_[i] &= in_area_[i];
+  }
+  for (const std::uint8_t o : in_observable_) observable_size_ += o;
+  metrics_.reachable_area_m2 = static_cast<double>(observable_size_) * g.resolution * g.resolution;
   // The run's random generator (random selectors, sampled candidates): from the strategy's
   // seed parameter, if it has one, and the start pose, so that each start draws anew.
   {
@@ -213,6 +221,7 @@ void Simulation::end(RunStatus status) {
   }
   metrics_.coverage = coverage();
   metrics_.swept_coverage = sweptCoverage();
+  metrics_.coverage_reachable = coverageReachable();
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                               std::pow(world_->truth.geometry().resolution, 2);
   metrics_.fallbacks = follower_.stats().fallbacks;
@@ -229,6 +238,23 @@ double Simulation::sweptCoverage() const {
   return static_cast<double>(swept_free_cells_) / static_cast<double>(start_component_size_);
 }
 
+double Simulation::coverageReachable() const {
+  return observable_size_ == 0
+             ? 0.0
+             : static_cast<double>(known_free_observable_) / static_cast<double>(observable_size_);
+}
+
+void Simulation::updateCoverageLevels() {
+  // Integer test (cells), so that the level is met at the same beam on every platform.
+  while (next_level_ < kCoverageLevels.size() && observable_size_ > 0 &&
+         static_cast<double>(known_free_observable_) >=
+             kCoverageLevels[next_level_] * static_cast<double>(observable_size_)) {
+    metrics_.t_coverage_s[next_level_] = time_s_;
+    metrics_.path_coverage_m[next_level_] = metrics_.path_length_m;
+    ++next_level_;
+  }
+}
+
 double Simulation::coverage() const {
   return start_component_size_ == 0 ? 0.0
                                     : static_cast<double>(known_free_in_component_) /
@@ -243,6 +269,7 @@ void Simulation::recordTimeline() {
                        std::pow(world_->truth.geometry().resolution, 2);
   s.coverage = coverage();
   s.swept_coverage = sweptCoverage();
+  s.coverage_reachable = coverageReachable();
   s.frontier_cells = knowledge_.frontierCells().size();
   timeline_.push_back(s);
 }
@@ -647,7 +674,11 @@ bool Simulation::step() {
     const BeamResult r = knowledge_.scanBeam(world_->truth, {pose_.x, pose_.y},
                                              pose_.theta + scanner_.beamAngle(beam_index_),
                                              config_.scanner, &newly_free_);
-    for (const std::uint32_t i : newly_free_) known_free_in_component_ += in_start_component_[i];
+    for (const std::uint32_t i : newly_free_) {
+      known_free_in_component_ += in_start_component_[i];
+      known_free_observable_ += in_observable_[i];
+    }
+    updateCoverageLevels();
     if (r.changed > 0) last_progress_s_ = time_s_;
     beam_fired_ = r.visited > 0;
     beam_end_ = r.end;

@@ -123,6 +123,9 @@ class Simulation {
   void end(RunStatus status);
   double coverage() const;
   double sweptCoverage() const;
+  double coverageReachable() const;
+  // Records the first time coverage_reachable passes each of kCoverageLevels.
+  void updateCoverageLevels();
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
   mutable std::size_t swept_blocks_seen_ = 0;
   mutable std::size_t swept_free_cells_ = 0;
@@ -217,6 +220,12 @@ class Simulation {
   // 1 where the truth's cell is in the start's component: a byte, not the 32-bit label, so
   // that counting each newly known cell misses the cache less often.
   std::vector<std::uint8_t> in_start_component_;
+  // The reachable observable cells (in the area, if any), as bytes like the component's.
+  std::shared_ptr<const ReachableObservable> reachable_;
+  std::vector<std::uint8_t> in_observable_;
+  std::size_t observable_size_ = 0;
+  std::size_t known_free_observable_ = 0;
+  std::size_t next_level_ = 0;
   // Per knowledge-map block: free cells of the start component.
   std::vector<std::uint32_t> component_free_in_block_;
 

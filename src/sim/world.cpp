@@ -143,6 +143,24 @@ const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) 
   return it->second;
 }
 
+std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
+                                                                  double cspace_radius_m,
+                                                                  double max_range_m) const {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  const GridGeometry& g = truth.geometry();
+  const std::size_t si = g.contains(start) ? g.index(start) : 0;
+  for (const auto& r : reachable_) {
+    if (r->cspace_radius_m == cspace_radius_m && r->max_range_m == max_range_m &&
+        g.contains(start) && r->reachable[si])
+      return r;
+  }
+  auto r = std::make_shared<const ReachableObservable>(
+      computeReachableObservable(truth, start, cspace_radius_m, max_range_m, &clearance));
+  // A start off C-space gets its own entry (its component may be found from another start).
+  reachable_.push_back(r);
+  return r;
+}
+
 std::vector<std::uint32_t> startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
   std::vector<std::int32_t> region(world.truth.size(), -1);

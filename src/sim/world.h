@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grid/grid.h"
+#include "sim/reachable.h"
 
 namespace exsim {
 
@@ -29,6 +30,7 @@ struct World {
  private:
   mutable std::mutex cache_mutex_;
   mutable std::map<double, std::vector<std::uint32_t>> candidates_;
+  mutable std::vector<std::shared_ptr<const ReachableObservable>> reachable_;
 
  public:
   /// True only if a disc of 'radius_m' around 'center' overlaps no occupied cell and no cell
@@ -38,6 +40,11 @@ struct World {
 
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
   const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
+
+  /// computeReachableObservable for the reachable component holding 'start': computed once
+  /// per (radius, range, component) and shared by every run on this world (thread-safe).
+  std::shared_ptr<const ReachableObservable> cachedReachable(Cell start, double cspace_radius_m,
+                                                             double max_range_m) const;
 
   /// Builds the components and the clearance of 'truth'.
   static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth);

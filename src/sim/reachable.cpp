@@ -1,0 +1,333 @@
+#include "sim/reachable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <utility>
+
+#include "sensor/beam_walk.h"
+#include "sim/world.h"
+
+namespace exsim {
+
+namespace {
+
+ReachableObservable emptyResult(const TruthMap& truth, double radius, double range) {
+  ReachableObservable r;
+  r.cspace_radius_m = radius;
+  r.max_range_m = range;
+  r.reachable.assign(truth.size(), 0);
+  r.observable.assign(truth.size(), 0);
+  r.witness.assign(truth.size(), ReachableObservable::kNone);
+  return r;
+}
+
+void finish(const TruthMap& truth, ReachableObservable& r) {
+  r.reachable_cells = 0;
+  r.observable_cells = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    r.reachable_cells += r.reachable[i];
+    r.observable_cells += r.observable[i];
+  }
+  const double res = truth.geometry().resolution;
+  r.observable_area_m2 = static_cast<double>(r.observable_cells) * res * res;
+}
+
+}  // namespace
+
+bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  if (dx * dx + dy * dy > range_cells * range_cells) return false;
+  const GridGeometry& g = truth.geometry();
+  const WalkResult w = walkGridLine(
+      g, from, to, [&](std::size_t i, int, int, int) { return truth[i] != CellState::Occupied; });
+  return w.end == WalkEnd::Reached;
+}
+
+namespace {
+
+// 1 where the knowledge map's rule holds on the truth: free, and no occupied centre within
+// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance' (the world's:
+// metres to the nearest occupied centre or the border, the border counting as a site) when
+// given, else by a distance transform.
+std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius_m,
+                                     const Grid<float>* clearance) {
+  const GridGeometry& g = truth.geometry();
+  const double rc = cspace_radius_m / g.resolution;
+  const auto r2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
+  std::vector<std::uint8_t> mask(truth.size(), 0);
+  if (!clearance) {
+    std::vector<std::uint8_t> occ(truth.size());
+    for (std::size_t i = 0; i < truth.size(); ++i) occ[i] = truth[i] == CellState::Occupied;
+    const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, occ, false);
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      mask[i] = truth[i] == CellState::Free && d2[i] > static_cast<float>(r2);
+    return mask;
+  }
+  const int rmax = static_cast<int>(std::floor(std::sqrt(static_cast<double>(r2))));
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * g.width + x;
+      if (truth[i] != CellState::Free) continue;
+      // The squared distance in cells is an integer: exact from the float where it matters
+      // (near r2; beyond 2000 cells the test is plainly true).
+      const double c = (*clearance)[i] / g.resolution;
+      const auto d2 = static_cast<std::int64_t>(std::llround(std::min(c * c, 4e12)));
+      const std::int64_t bx = std::min(x + 1, g.width - x), by = std::min(y + 1, g.height - y);
+      const std::int64_t border2 = std::min(bx * bx, by * by);
+      if (d2 < border2) {  // the nearest site is an occupied cell: d2 is the rule's distance
+        mask[i] = d2 > r2;
+      } else if (border2 > r2) {  // no occupied cell nearer than the border, which is far
+        mask[i] = 1;
+      } else {  // near a free border: look at the disc itself
+        bool clear = true;
+        for (int dy = -rmax; dy <= rmax && clear; ++dy) {
+          const int yy = y + dy;
+          if (yy < 0 || yy >= g.height) continue;
+          const int half =
+              static_cast<int>(std::floor(std::sqrt(double(r2 - std::int64_t(dy) * dy))));
+          for (int xx = std::max(0, x - half); xx <= std::min(g.width - 1, x + half); ++xx) {
+            if (truth[static_cast<std::size_t>(yy) * g.width + xx] == CellState::Occupied) {
+              clear = false;
+              break;
+            }
+          }
+        }
+        mask[i] = clear;
+      }
+    }
+  }
+  return mask;
+}
+
+std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m,
+                                      const Grid<float>* clearance) {
+  const GridGeometry& g = truth.geometry();
+  std::vector<std::uint8_t> out(truth.size(), 0);
+  if (!g.contains(start)) return out;
+  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance);
+  const double rc = cspace_radius_m / g.resolution;
+  const int w = g.width, h = g.height;
+  auto in = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && ok[static_cast<std::size_t>(y) * w + x];
+  };
+  // A start off C-space (a --start close to a wall) grows from the nearest C-space cell
+  // within twice the radius, as planning starts from the nearest traversable cell.
+  if (!in(start.x, start.y)) {
+    const int reach = static_cast<int>(std::ceil(2.0 * rc));
+    long best = -1;
+    Cell seed = start;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const long dd = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
+        if (dd > static_cast<long>(reach) * reach || !in(start.x + dx, start.y + dy)) continue;
+        if (best < 0 || dd < best) {
+          best = dd;
+          seed = {start.x + dx, start.y + dy};
+        }
+      }
+    }
+    if (best < 0) return out;
+    start = seed;
+  }
+  std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(g.index(start))};
+  out[g.index(start)] = 1;
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
+    const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !in(cx + dx, cy + dy)) continue;
+        // No corner cutting, as the planner's search.
+        if (dx != 0 && dy != 0 && (!in(cx + dx, cy) || !in(cx, cy + dy))) continue;
+        const std::size_t j = static_cast<std::size_t>(cy + dy) * w + (cx + dx);
+        if (out[j]) continue;
+        out[j] = 1;
+        stack.push_back(static_cast<std::uint32_t>(j));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> reachableComponent(const TruthMap& truth, Cell start,
+                                             double cspace_radius_m) {
+  return componentOf(truth, start, cspace_radius_m, nullptr);
+}
+
+ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
+                                               double cspace_radius_m, double max_range_m,
+                                               const Grid<float>* clearance) {
+  ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
+  const GridGeometry& g = truth.geometry();
+  r.reachable = componentOf(truth, start, cspace_radius_m, clearance);
+  const double range = max_range_m / g.resolution;
+  bool any = false;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!r.reachable[i]) continue;
+    any = true;
+    r.observable[i] = 1;
+    r.witness[i] = static_cast<std::uint32_t>(i);
+  }
+  if (!any) {
+    finish(truth, r);
+    return r;
+  }
+  // 1. Every free cell outside R is tried from a near cell of R: the one a breadth-first
+  //    growth from R (8-connected, over free cells) carries to it. Along a wall that is about
+  //    the foot of the perpendicular, which sees it. A cell any line of sight reaches is
+  //    8-connected to R by that line's cells, so the growth reaches it.
+  std::vector<std::uint32_t> queue;
+  {
+    std::vector<std::uint32_t> source(truth.size(), ReachableObservable::kNone);
+    std::vector<std::uint32_t> layer, next;
+    const int w = g.width, h = g.height;
+    auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
+    // The seeds: R's cells with an 8-neighbour outside R.
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* row = &r.reachable[static_cast<std::size_t>(y) * w];
+      const std::uint8_t* up = y + 1 < h ? row + w : nullptr;
+      const std::uint8_t* down = y > 0 ? row - w : nullptr;
+      for (int x = 0; x < w; ++x) {
+        if (!row[x]) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        source[i] = static_cast<std::uint32_t>(i);
+        const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
+        bool edge = false;
+        for (int xx = x0; xx <= x1 && !edge; ++xx)
+          edge = !row[xx] || (up && !up[xx]) || (down && !down[xx]);
+        if (edge) layer.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    // The band outside R is about the C-space radius deep; deeper cells (behind openings) are
+    // left to step 2, which grows from the cells seen.
+    const int depth = static_cast<int>(std::ceil(2.0 * cspace_radius_m / g.resolution)) + 2;
+    for (int d = 0; d < depth && !layer.empty(); ++d) {
+      next.clear();
+      for (const std::uint32_t c : layer) {
+        const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
+        const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx, ny = cy + dy;
+            if (!inside(nx, ny)) continue;
+            const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
+            if (source[j] != ReachableObservable::kNone || truth[j] != CellState::Free) continue;
+            source[j] = source[c];
+            next.push_back(static_cast<std::uint32_t>(j));
+            if (lineOfSight(truth, g.cellAt(source[c]), {nx, ny}, range)) {
+              r.observable[j] = 1;
+              r.witness[j] = source[c];
+              queue.push_back(static_cast<std::uint32_t>(j));
+            }
+          }
+        }
+      }
+      layer.swap(next);
+    }
+  }
+  // 2. The rest (corners, cells behind openings) is grown from seen neighbours: a cell n next
+  //    to a cell c seen from w is tried from w (once per distinct w), then from the first cell
+  //    of R met going from n through c and on (once per direction): through an opening this
+  //    finds the viewpoints at the edge of the cone, which the nearest cells of R are not.
+  std::vector<std::uint32_t> tried(truth.size(), ReachableObservable::kNone);
+  std::vector<std::uint8_t> tried_dirs(truth.size(), 0);
+  const int far = static_cast<int>(std::ceil(range)) + 1;
+  auto accept = [&](std::size_t j, std::uint32_t w) {
+    r.observable[j] = 1;
+    r.witness[j] = w;
+    queue.push_back(static_cast<std::uint32_t>(j));
+  };
+  // The 32 primitive steps (gcd 1) of at most 3 cells per axis, by angle.
+  std::vector<std::pair<int, int>> dirs;
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx)
+      if (std::gcd(std::abs(dx), std::abs(dy)) == 1) dirs.emplace_back(dx, dy);
+  std::sort(dirs.begin(), dirs.end(), [](auto a, auto b) {
+    return std::atan2(a.second, a.first) < std::atan2(b.second, b.first);
+  });
+  auto walkToReachable = [&](Cell n, int first_dx, int first_dy) {
+    for (int k = -1; k < static_cast<int>(dirs.size()); ++k) {
+      const int dx = k < 0 ? first_dx : dirs[static_cast<std::size_t>(k)].first;
+      const int dy = k < 0 ? first_dy : dirs[static_cast<std::size_t>(k)].second;
+      if (k >= 0 && dx == first_dx && dy == first_dy) continue;
+      std::uint32_t found = ReachableObservable::kNone;
+      const int steps = far / std::max(std::abs(dx), std::abs(dy)) + 1;
+      walkGridLine(g, n, {n.x + dx * steps, n.y + dy * steps},
+                   [&](std::size_t i, int x, int y, int) {
+                     if (truth[i] == CellState::Occupied) return false;
+                     const double ex = x - n.x, ey = y - n.y;
+                     if (ex * ex + ey * ey > range * range) return false;
+                     if (r.reachable[i]) {
+                       found = static_cast<std::uint32_t>(i);
+                       return false;
+                     }
+                     return true;
+                   });
+      if (found != ReachableObservable::kNone && lineOfSight(truth, g.cellAt(found), n, range))
+        return found;
+    }
+    return ReachableObservable::kNone;
+  };
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t c = queue[head];
+    const std::uint32_t w = r.witness[c];
+    const Cell cc = g.cellAt(c);
+    const Cell wc = g.cellAt(w);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const Cell n{cc.x + dx, cc.y + dy};
+        if (!g.contains(n)) continue;
+        const std::size_t j = g.index(n);
+        if (r.observable[j] || truth[j] != CellState::Free) continue;
+        if (tried[j] != w) {
+          tried[j] = w;
+          if (lineOfSight(truth, wc, n, range)) {
+            accept(j, w);
+            continue;
+          }
+        }
+        // Then, once per cell, walks from n to the first cell of R in 24 directions (the
+        // primitive steps up to 3 cells), the one through c first.
+        if (tried_dirs[j]) continue;
+        tried_dirs[j] = 1;
+        const std::uint32_t found = walkToReachable(n, -dx, -dy);
+        if (found != ReachableObservable::kNone) accept(j, found);
+      }
+    }
+  }
+  finish(truth, r);
+  return r;
+}
+
+ReachableObservable bruteForceReachableObservable(const TruthMap& truth, Cell start,
+                                                  double cspace_radius_m, double max_range_m) {
+  ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
+  const GridGeometry& g = truth.geometry();
+  r.reachable = reachableComponent(truth, start, cspace_radius_m);
+  const double range = max_range_m / g.resolution;
+  std::vector<std::uint32_t> sources;
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (r.reachable[i]) sources.push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] != CellState::Free) continue;
+    const Cell c = g.cellAt(i);
+    for (const std::uint32_t s : sources) {
+      if (lineOfSight(truth, g.cellAt(s), c, range)) {
+        r.observable[i] = 1;
+        r.witness[i] = s;
+        break;
+      }
+    }
+  }
+  finish(truth, r);
+  return r;
+}
+
+}  // namespace exsim
