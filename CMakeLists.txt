@@ -55,6 +55,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# The reference tour's set cover (GLPK) and TSP heuristics (LEMON): Find modules in cmake/.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(GLPK REQUIRED)
+find_package(LEMON REQUIRED)
 
 # Where the bundled maps live; the binary also honours EXSIM_MAPS_DIR at run time.
 set(EXSIM_MAPS_DIR "${PROJECT_SOURCE_DIR}/maps")
@@ -77,6 +81,7 @@ if(PROJECT_IS_TOP_LEVEL)
                                    COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/exsimConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/exsimConfigVersion.cmake
+                cmake/FindGLPK.cmake cmake/FindLEMON.cmake
           DESTINATION ${EXSIM_INSTALL_CMAKEDIR})
   # The real bundled maps; an installed exsim finds them with EXSIM_MAPS_DIR.
   install(DIRECTORY maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/exsim/maps)

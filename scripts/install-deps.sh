@@ -7,6 +7,7 @@ packages=(
   build-essential cmake make pkg-config git
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpng-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libglpk-dev liblemon-dev
   ffmpeg libsdl2-dev libimgui-dev xvfb xauth
   clang-format clang-tidy clang libclang-rt-14-dev
   slurm-wlm munge

@@ -36,7 +36,12 @@ exsim_module(planning DEPS exsim::mapping)
 exsim_module(robot DEPS exsim::planning)
 exsim_module(strategy DEPS exsim::robot exsim::planning exsim::mapping)
 exsim_module(sim DEPS exsim::strategy PRIVATE_DEPS yaml-cpp)
-exsim_module(experiment DEPS exsim::sim Threads::Threads PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+# The offline reference tour; GLPK and LEMON stay private (no public header includes them).
+exsim_module(reference DEPS exsim::sim PRIVATE_DEPS GLPK::GLPK LEMON::LEMON)
+# LEMON 1.3 calls std::allocator::construct/destroy, removed in C++20: its one file is C++17.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/reference/lemon_tsp.cpp
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17")
+exsim_module(experiment DEPS exsim::sim exsim::reference Threads::Threads PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 # The core library: everything a user needs to simulate, no GUI and no file-format headers.
 add_library(exsim_core INTERFACE)

@@ -24,6 +24,7 @@ exsim_test_module(planning exsim::planning)
 exsim_test_module(robot exsim::robot)
 exsim_test_module(strategy exsim::strategy)
 exsim_test_module(sim exsim::experiment)
+exsim_test_module(reference exsim::reference)
 exsim_test_module(experiment exsim::experiment)
 exsim_test_module(render exsim::render)
 # End-to-end tests drive the real binary.

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   exsim::cli::addBenchCommands(app);
   exsim::cli::addReportCommands(app);
   exsim::cli::addViewCommands(app);
+  exsim::cli::addReferenceCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
