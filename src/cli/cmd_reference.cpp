@@ -58,6 +58,7 @@ void addReferenceCommands(CLI::App& app) {
     std::uint64_t seed = 0;
     std::vector<std::string> sets;
     bool json = false;
+    bool every_cell = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -75,6 +76,9 @@ void addReferenceCommands(CLI::App& app) {
   cmd->add_option("--config", args->config, "YAML config file (see exsim config)");
   cmd->add_option("--set", args->sets, "Override one setting, key=value (repeatable)");
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
+  cmd->add_flag("--every-cell", args->every_cell,
+                "See every reachable observable cell, not one cell per swept block (the scale "
+                "at which exploration ends; the default, and what exsim bench uses)");
   cmd->add_option("--out", args->out, "Write a PNG of the viewpoints and the tour");
   cmd->callback([args, start] {
     const SimConfig config = loadSimConfig(args->config, args->sets);
@@ -85,7 +89,9 @@ void addReferenceCommands(CLI::App& app) {
     const bool explicit_start = start->count() > 0;
     const Pose2 pose = explicit_start ? parsePose(args->start, "--start")
                                       : startForSeed(*world, config, args->seed);
-    const ReferenceTour tour = computeReferenceTour(*world, config, pose);
+    ReferenceOptions options;
+    options.target_block_m = args->every_cell ? 0.0 : referenceBlockM(config);
+    const ReferenceTour tour = computeReferenceTour(*world, config, pose, options);
     const GridGeometry& g = world->truth.geometry();
     const auto ro = world->cachedReachable(
         g.toCell(pose.x, pose.y), config.mapping().robot_radius_m, config.scanner.max_range_m);
@@ -115,6 +121,7 @@ void addReferenceCommands(CLI::App& app) {
     j["candidates"] = tour.candidates;
     j["targets"] = tour.targets;
     j["target_stride"] = tour.target_stride;
+    j["target_block_m"] = tour.target_block_m;
     j["work_resolution_m"] = tour.work_resolution_m;
     j["unseen_targets"] = tour.unseen_targets;
     j["load_wall_s"] = load_s;

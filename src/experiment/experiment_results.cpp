@@ -92,7 +92,8 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
         "max_wheel_speed_mps,beams,reachable_area_m2,coverage_reachable,t50_s,t90_s,t99_s,"
-        "path_50_m,path_90_m,path_99_m,planning_wall_s,wall_s\n";
+        "path_50_m,path_90_m,path_99_m,tour_length_m,tour_time_s,competitive_ratio_path,"
+        "competitive_ratio_time,planning_wall_s,wall_s\n";
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
     const RunMetrics& m = r.metrics;
@@ -108,6 +109,12 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
     // A level never reached is an empty cell (null in run.json).
     for (const auto& t : m.t_coverage_s) os << ',' << (t ? f6(*t) : std::string());
     for (const auto& p : m.path_coverage_m) os << ',' << (p ? f6(*p) : std::string());
+    // The reference tour (exsim bench) and the competitive ratios; empty without one.
+    const auto cell = [&](const std::optional<double>& v) { return v ? f6(*v) : std::string(); };
+    os << ','
+       << cell(r.reference ? std::optional<double>(r.reference->tour_length_m) : std::nullopt)
+       << ',' << cell(r.reference ? std::optional<double>(r.reference->tour_time_s) : std::nullopt)
+       << ',' << cell(competitiveRatioPath(r)) << ',' << cell(competitiveRatioTime(r));
     os << ',' << f6(m.planning_wall_s) << ',' << f6(m.wall_s) << '\n';
   }
   return os.str();

@@ -1,9 +1,12 @@
 #include "experiment/experiment_runner.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -13,6 +16,7 @@
 #include "experiment/run_output.h"
 #include "experiment/single_run.h"
 #include "grid/error.h"
+#include "reference/reference_tour.h"
 
 namespace exsim {
 
@@ -60,6 +64,37 @@ std::vector<double> runCosts(const ExperimentSpec& spec, const std::vector<Exper
 }
 
 namespace {
+
+// The reference tour of one map x start, computed by the first of its runs to need it.
+struct ReferenceSlot {
+  std::once_flag once;
+  ReferenceSummary summary;
+};
+
+// DIR/reference/<map>__<start>.json: the tour of one map x start (viewpoints included), written
+// atomically by the run that computed it.
+std::string referenceJson(const ExperimentRun& run, const Pose2& start, const ReferenceTour& t) {
+  nlohmann::ordered_json j;
+  j["map"] = run.map;
+  j["start_index"] = run.start_index;
+  j["seed"] = run.seed;
+  j["start"] = {{"x", start.x}, {"y", start.y}, {"theta", start.theta}};
+  nlohmann::ordered_json vps = nlohmann::ordered_json::array();
+  for (const Vec2& v : t.viewpoints) vps.push_back({v.x, v.y});
+  j["viewpoints"] = vps;
+  j["tour_length_m"] = t.tour_length_m;
+  j["tour_time_s"] = t.tour_time_s;
+  j["observable_area_m2"] = t.observable_area_m2;
+  j["cover_solver"] = t.cover_solver;
+  j["greedy_viewpoints"] = t.greedy_viewpoints;
+  j["ilp_viewpoints"] = t.ilp_viewpoints ? nlohmann::ordered_json(*t.ilp_viewpoints)
+                                         : nlohmann::ordered_json(nullptr);
+  j["optimality_gap"] =
+      t.cover_gap ? nlohmann::ordered_json(*t.cover_gap) : nlohmann::ordered_json(nullptr);
+  j["tsp_solver"] = t.tsp_solver;
+  j["target_block_m"] = t.target_block_m;
+  return j.dump(2) + "\n";
+}
 
 // A map's world, loaded by the first run that needs it and dropped after its last run.
 struct WorldSlot {
@@ -127,6 +162,13 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
     if (!done) todo.push_back(k);
   }
 
+  // One reference tour per map x start, shared by its strategies' runs (deterministic: it
+  // depends on the map, the start and the config only).
+  std::map<std::pair<std::size_t, int>, std::unique_ptr<ReferenceSlot>> references;
+  for (const std::size_t k : todo) {
+    auto& ref = references[{records[k].run.map_index, records[k].run.start_index}];
+    if (!ref) ref = std::make_unique<ReferenceSlot>();
+  }
   std::vector<WorldSlot> slots(spec.maps.size());
   for (const std::size_t k : todo) ++slots[records[k].run.map_index].remaining;
   std::size_t alive = 0;
@@ -170,6 +212,22 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
         record.trajectory = true;
         record.trajectory_decimation = options.trajectory_decimation;
         RunResult result = runExploration(world, spec.config, rec.run.strategy, start, record);
+        ReferenceSlot& ref = *references.at({rec.run.map_index, rec.run.start_index});
+        std::call_once(ref.once, [&] {
+          // At the scale at which the runs end (one cell per swept block), so that the ratios
+          // compare like with like.
+          ReferenceOptions ro;
+          ro.target_block_m = referenceBlockM(spec.config);
+          const ReferenceTour tour = computeReferenceTour(*world, spec.config, start, ro);
+          ref.summary = {tour.tour_length_m, tour.tour_time_s, tour.viewpoints.size(),
+                         tour.cover_solver};
+          char name[32];
+          std::snprintf(name, sizeof name, "__%03d.json", rec.run.start_index);
+          writeFileAtomically(
+              (fs::path(out_dir) / "reference" / (experimentMapName(rec.run.map) + name)).string(),
+              referenceJson(rec.run, start, tour));
+        });
+        result.reference = ref.summary;
         world.reset();
         result.seed = rec.run.seed;
         result.has_seed = true;

@@ -16,6 +16,7 @@
 #include "grid/bundled_maps.h"
 #include "grid/error.h"
 #include "grid/map_generators.h"
+#include "sim/reachable.h"
 
 namespace exsim {
 
@@ -716,6 +717,84 @@ std::string pm(const Stats& s, const char* f) {
 
 }  // namespace
 
+// Issue 17 §1-2: what the robot could see at all (per map, noted when it is much less than
+// the free space), and the competitive ratios against the offline reference tour.
+std::string reachableAndCompetitiveSection(const ExperimentResults& res,
+                                           const std::vector<std::string>& map_names,
+                                           const std::vector<std::string>& strategies) {
+  std::ostringstream os;
+  os << "\n## Reachable coverage and competitive ratio\n\n"
+        "`coverage_reachable` is the known free share of the *reachable observable area*: the "
+        "free cells the scanner could see (line of sight within range) from some pose the robot "
+        "can reach (docs/reference_tour.md). T90 is the time it first reached 90 % (runs that "
+        "never did are left out and counted). The competitive ratio is the run's path length "
+        "(time) over that of the offline reference tour from the same start, which knows the "
+        "map: a near-optimal tour, so an **upper bound** of the optimum and the ratios are "
+        "**estimates from below** (theory: a 26.5-competitive strategy for simple polygons, "
+        "Hoffmann et al. 2001; 4/3 for simple grid polygons, with a lower bound of 7/6, Icking "
+        "et al. 2005). The tour stops for each scan while a run also sees as it drives, so a "
+        "path ratio below 1 is possible; the time ratio charges the tour its scans.\n";
+  // Per map: reachable area against the free area estimate (explored area over coverage).
+  std::vector<std::string> notes;
+  for (std::size_t m = 0; m < map_names.size(); ++m) {
+    std::vector<double> reach, free_est;
+    for (const auto& r : res.records) {
+      if (r.run.map_index != m) continue;
+      const RunMetrics& x = r.result.metrics;
+      if (x.reachable_area_m2 > 0) reach.push_back(x.reachable_area_m2);
+      if (x.coverage > 0.01) free_est.push_back(x.explored_area_m2 / x.coverage);
+    }
+    if (reach.empty() || free_est.empty()) continue;
+    const double a = median(reach), f = median(free_est);
+    if (a < kSmallReachableShare * f)
+      notes.push_back(
+          fmt("**%s**: the robot can see only %.0f of about %.0f m² of free space "
+              "(%.0f %%): openings narrower than the robot. Read `coverage` "
+              "against that, or use `coverage_reachable`.",
+              map_names[m].c_str(), a, f, 100 * a / f));
+  }
+  for (const auto& n : notes) os << "\n- " << n;
+  if (!notes.empty()) os << "\n";
+  os << "\n| map | strategy | n | reachable area [m²] | coverage reachable | T90 [s] (reached) | "
+        "tour [m] | tour [s] | CR path (median) | CR time (median) |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  bool any_ratio = false;
+  for (std::size_t m = 0; m < map_names.size(); ++m) {
+    for (const auto& s : strategies) {
+      std::vector<double> reach, cov, t90, tour_m, tour_s, crp, crt;
+      std::size_t n = 0;
+      for (const auto& r : res.records) {
+        if (r.run.map_index != m || r.run.strategy != s) continue;
+        ++n;
+        const RunMetrics& x = r.result.metrics;
+        reach.push_back(x.reachable_area_m2);
+        cov.push_back(x.coverage_reachable);
+        if (x.t_coverage_s[1]) t90.push_back(*x.t_coverage_s[1]);
+        if (r.result.reference) {
+          tour_m.push_back(r.result.reference->tour_length_m);
+          tour_s.push_back(r.result.reference->tour_time_s);
+        }
+        if (const auto v = competitiveRatioPath(r.result)) crp.push_back(*v);
+        if (const auto v = competitiveRatioTime(r.result)) crt.push_back(*v);
+      }
+      if (n == 0) continue;
+      any_ratio = any_ratio || !crp.empty();
+      auto med = [&](const std::vector<double>& v, const char* f) {
+        return v.empty() ? std::string("–") : fmt(f, median(v));
+      };
+      os << "| " << map_names[m] << " | " << s << " | " << n << " | " << med(reach, "%.1f") << " | "
+         << (cov.empty() ? std::string("–") : fmt("%.1f%%", 100 * median(cov))) << " | "
+         << (t90.empty() ? std::string("–") : fmt("%.0f", median(t90))) << fmt(" (%zu)", t90.size())
+         << " | " << med(tour_m, "%.1f") << " | " << med(tour_s, "%.0f") << " | "
+         << med(crp, "%.2f") << " | " << med(crt, "%.2f") << " |\n";
+    }
+  }
+  if (!any_ratio)
+    os << "\nNo reference tours in these runs (run.json without `reference`: written before "
+          "exsim bench computed them).\n";
+  return os.str();
+}
+
 std::string reportMarkdown(const ExperimentResults& res,
                            const std::vector<std::string>& figure_files, const VerdictRule& rule) {
   const ExperimentSpec& spec = res.spec;
@@ -798,6 +877,8 @@ std::string reportMarkdown(const ExperimentResults& res,
          << fmt("%.1f%%", 100 * mean(swept)) << " | " << fmt("%.3f", mean(turn)) << " |\n";
     }
   }
+
+  os << reachableAndCompetitiveSection(res, map_names, all_strategies);
 
   if (!figure_files.empty()) {
     os << "\n## Figures\n\n";

@@ -47,6 +47,10 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 
 namespace {
 
+nlohmann::ordered_json opt(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json resultObject(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   nlohmann::ordered_json j;
@@ -62,9 +66,6 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["swept_coverage"] = m.swept_coverage;
   j["reachable_area_m2"] = m.reachable_area_m2;
   j["coverage_reachable"] = m.coverage_reachable;
-  auto opt = [](const std::optional<double>& v) {
-    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-  };
   for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
     j[std::string("t") + kCoverageLevelNames[k] + "_s"] = opt(m.t_coverage_s[k]);
   for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
@@ -91,6 +92,15 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["planning_wall_s"] = m.planning_wall_s;
   j["wall_s"] = m.wall_s;
   j["real_time_factor"] = m.wall_s > 0 ? m.exploration_time_s / m.wall_s : 0.0;
+  if (r.reference) {
+    const ReferenceSummary& t = *r.reference;
+    j["reference"] = {{"tour_length_m", t.tour_length_m},
+                      {"tour_time_s", t.tour_time_s},
+                      {"viewpoints", t.viewpoints},
+                      {"cover_solver", t.cover_solver},
+                      {"competitive_ratio_path", opt(competitiveRatioPath(r))},
+                      {"competitive_ratio_time", opt(competitiveRatioTime(r))}};
+  }
   return j;
 }
 
@@ -314,6 +324,15 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.return_time_s = j.value("return_time_s", 0.0);
     m.planning_wall_s = j.at("planning_wall_s").get<double>();
     m.wall_s = j.at("wall_s").get<double>();
+    if (j.contains("reference") && j.at("reference").is_object()) {
+      const auto& t = j.at("reference");
+      ReferenceSummary ref;
+      ref.tour_length_m = t.at("tour_length_m").get<double>();
+      ref.tour_time_s = t.at("tour_time_s").get<double>();
+      ref.viewpoints = wholeNumber<std::size_t>(path, t.at("viewpoints"), "reference.viewpoints");
+      ref.cover_solver = t.value("cover_solver", std::string());
+      r.reference = ref;
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not a complete run.json: " + e.what());
   }

@@ -497,6 +497,11 @@ OpenTour openTour(const std::vector<std::vector<double>>& d) {
 
 }  // namespace
 
+double referenceBlockM(const SimConfig& config) {
+  const double b = config.frontier.min_unknown_block_m;
+  return config.frontier.exact_unknown_square ? 0.5 * b : b;
+}
+
 std::size_t markScanVisible(const TruthMap& truth, Cell from, double range_cells,
                             std::vector<std::uint8_t>& seen) {
   seen.resize(truth.size(), 0);
@@ -563,19 +568,43 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
       }
     }
   }
-  // 2. Targets: the observable cells, on a sub-lattice when there are many.
+  // 2. Targets: the observable cells, on a sub-lattice when there are many; or, with
+  //    target_block_m, the blocks of that side holding an observable cell (one seen cell
+  //    sees the block: the scale at which exploration ends, like swept_coverage).
   const int stride =
       std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(ro->observable_cells) /
                                                        double(options.max_targets)))));
+  const int block =
+      options.target_block_m > 0.0
+          ? std::max(stride, static_cast<int>(std::lround(options.target_block_m / g.resolution)))
+          : 1;
   std::vector<std::uint32_t> target_of(truth.size(), kNone);
-  std::vector<std::uint32_t> targets;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (!ro->observable[i]) continue;
-    const Cell c = g.cellAt(i);
-    if (c.x % stride != 0 || c.y % stride != 0) continue;
-    target_of[i] = static_cast<std::uint32_t>(targets.size());
-    targets.push_back(static_cast<std::uint32_t>(i));
+  std::vector<std::uint32_t> targets;  // a representative observable cell per target
+  if (block > 1) {
+    const int bw = (g.width + block - 1) / block;
+    std::vector<std::uint32_t> block_target(
+        static_cast<std::size_t>(bw) * static_cast<std::size_t>((g.height + block - 1) / block),
+        kNone);
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (!ro->observable[i]) continue;
+      const Cell c = g.cellAt(i);
+      std::uint32_t& t = block_target[static_cast<std::size_t>(c.y / block) * bw + c.x / block];
+      if (t == kNone) {
+        t = static_cast<std::uint32_t>(targets.size());
+        targets.push_back(static_cast<std::uint32_t>(i));
+      }
+      target_of[i] = t;
+    }
+  } else {
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (!ro->observable[i]) continue;
+      const Cell c = g.cellAt(i);
+      if (c.x % stride != 0 || c.y % stride != 0) continue;
+      target_of[i] = static_cast<std::uint32_t>(targets.size());
+      targets.push_back(static_cast<std::uint32_t>(i));
+    }
   }
+  out.target_block_m = block > 1 ? block * g.resolution : 0.0;
   out.target_stride = stride;
   out.targets = targets.size();
   // 3. Candidates: the start, then R on a lattice.
@@ -592,14 +621,15 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
       cand.push_back(static_cast<std::uint32_t>(i));
   }
   std::vector<std::vector<std::uint32_t>> sets;
-  std::vector<std::uint32_t> stamp(truth.size(), kNone);
+  std::vector<std::uint32_t> stamp(targets.size(), kNone);
   auto visibility = [&](std::uint32_t cell) {
     std::vector<std::uint32_t> seen;
     const auto id = static_cast<std::uint32_t>(sets.size());
     auto mark = [&](std::size_t i) {
-      if (target_of[i] == kNone || stamp[i] == id) return;
-      stamp[i] = id;
-      seen.push_back(target_of[i]);
+      const std::uint32_t t = target_of[i];
+      if (t == kNone || stamp[t] == id) return;
+      stamp[t] = id;
+      seen.push_back(t);
     };
     // Rays half a cell apart at their ends (a target they miss is repaired below).
     scan360(truth, g.cellAt(cell), range, mark);

@@ -26,6 +26,10 @@ struct ReferenceOptions {
   /// Above this many reachable observable cells, the targets are the cells of a sub-lattice
   /// (every k-th column and row).
   std::size_t max_targets = 120'000;
+  /// 0: every reachable observable cell must be seen (the strict tour). > 0: squares of this
+  /// side holding an observable cell must each have one cell seen, the scale at which an
+  /// exploration run ends (referenceBlockM; swept_coverage counts the same). [Units: m]
+  double target_block_m = 0.0;
   /// Candidate viewpoints: the cells of R on a square lattice with about this many points at
   /// most, and no closer than this (the scale of the robot: viewpoints closer than its radius
   /// see nearly the same). [Units: m]
@@ -56,6 +60,8 @@ struct ReferenceTour {
   /// Working grid resolution and the target lattice step (1 = every cell). [Units: m]
   double work_resolution_m = 0.0;
   int target_stride = 1;
+  /// The target squares' side on the working grid, 0 for single cells. [Units: m]
+  double target_block_m = 0.0;
   std::size_t targets = 0;
   std::size_t candidates = 0;
   /// Viewpoints (start included) of the greedy cover and, if run, of the ILP.
@@ -73,6 +79,12 @@ struct ReferenceTour {
   std::size_t unseen_targets = 0;
   double wall_s = 0.0;
 };
+
+/// The side of the squares in which exploration counts a region explored when one cell is
+/// known (the knowledge map's swept blocks: half the valid-frontier square with the exact
+/// rule, else the square): ReferenceOptions::target_block_m for a tour at the run's scale.
+/// [Units: m]
+double referenceBlockM(const SimConfig& config);
 
 /// The reference tour on 'world' from 'start', for the robot, scanner and C-space of 'config'.
 /// Deterministic. Throws InputError if the start is not in free space.

@@ -117,6 +117,16 @@ struct RunEvent {
   std::string detail;
 };
 
+/// The offline reference tour from the run's start (reference/reference_tour.h), attached by
+/// exsim bench: the yardstick of the competitive ratios.
+struct ReferenceSummary {
+  /// Driven length, and that at the cruise speed plus one scan per viewpoint. [Units: m, s]
+  double tour_length_m = 0.0;
+  double tour_time_s = 0.0;
+  std::size_t viewpoints = 0;
+  std::string cover_solver;
+};
+
 /// Everything a finished run hands back.
 struct RunResult {
   std::string map;
@@ -129,6 +139,20 @@ struct RunResult {
   std::vector<TrajectorySample> trajectory;
   std::vector<TimelineSample> timeline;
   std::vector<RunEvent> events;
+  /// Set by exsim bench (once per map x start); path_length_m / tour_length_m is the
+  /// competitive ratio of the path, exploration_time_s / tour_time_s that of the time.
+  std::optional<ReferenceSummary> reference;
 };
+
+/// path_length_m / tour_length_m and exploration_time_s / tour_time_s; empty without a
+/// reference (or a zero-length tour for the path).
+inline std::optional<double> competitiveRatioPath(const RunResult& r) {
+  if (!r.reference || r.reference->tour_length_m <= 0.0) return std::nullopt;
+  return r.metrics.path_length_m / r.reference->tour_length_m;
+}
+inline std::optional<double> competitiveRatioTime(const RunResult& r) {
+  if (!r.reference || r.reference->tour_time_s <= 0.0) return std::nullopt;
+  return r.metrics.exploration_time_s / r.reference->tour_time_s;
+}
 
 }  // namespace exsim
