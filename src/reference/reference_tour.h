@@ -41,7 +41,7 @@ struct ReferenceOptions {
   /// on every machine); the time limit is a safety net only. [Units: s]
   std::size_t ilp_max_candidates = 600;
   std::size_t ilp_max_rows = 2000;
-  long ilp_work_limit = 2'000'000;
+  long ilp_work_limit = 600'000;
   double ilp_time_limit_s = 60.0;
   bool use_ilp = true;
 };

@@ -56,6 +56,9 @@ class Simulation {
   const SimConfig& config() const { return config_; }
   const KnowledgeMap& knowledge() const { return knowledge_; }
   const RunMetrics& metrics() const { return metrics_; }
+  /// Known free share of the reachable observable area now (metrics().reachable_area_m2 is
+  /// its area), kept up to date with every beam.
+  double coverageReachable() const;
   /// The path being followed (empty when none).
   const ReferencePath& path() const { return path_; }
   /// The grid path of the last plan.
@@ -123,7 +126,6 @@ class Simulation {
   void end(RunStatus status);
   double coverage() const;
   double sweptCoverage() const;
-  double coverageReachable() const;
   // Records the first time coverage_reachable passes each of kCoverageLevels.
   void updateCoverageLevels();
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.

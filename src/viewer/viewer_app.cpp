@@ -662,6 +662,8 @@ class ViewerApp {
     ImGui::Text("path      %.2f m", m.path_length_m);
     ImGui::Text("explored  %.1f m^2", area);
     ImGui::Text("coverage  %.1f %%", 100.0 * coverage_);
+    ImGui::Text("reachable %.1f %% of %.0f m^2", 100.0 * sim_->coverageReachable(),
+                m.reachable_area_m2);
     ImGui::Text("mode      %s%s", robotModeName(sim_->mode()),
                 sim_->scanning() ? ", scanning" : "");
     ImGui::Text("replans %d  stops %d", m.replans, m.stops);

@@ -6,10 +6,12 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <chrono>
 #include <cmath>
@@ -116,6 +118,34 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   // The wall columns are really there (and were the only ones dropped).
   EXPECT_NE(slurp(dir_.file("j1/runs.csv")).find(",planning_wall_s,wall_s"), std::string::npos);
   EXPECT_EQ(slurp(dir_.file("j1/summary.csv")), slurp(dir_.file("j2/summary.csv")));
+  // Every run has its reference tour and both competitive ratios (issue 17 §2), one tour per
+  // map x start on disk.
+  {
+    const auto rows = withoutWallColumns(slurp(dir_.file("j1/runs.csv")));
+    std::vector<std::string> header;
+    std::stringstream hs(rows[0]);
+    for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+    const auto col = [&](const char* name) {
+      return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                      header.begin());
+    };
+    const std::size_t cp = col("competitive_ratio_path"), ct = col("competitive_ratio_time"),
+                      ra = col("reachable_area_m2");
+    ASSERT_LT(cp, header.size());
+    ASSERT_LT(ct, header.size());
+    ASSERT_LT(ra, header.size());
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      std::vector<std::string> cells;
+      std::stringstream rs(rows[i]);
+      for (std::string c; std::getline(rs, c, ',');) cells.push_back(c);
+      ASSERT_GT(cells.size(), ct) << rows[i];
+      EXPECT_GT(std::stod(cells[cp]), 0.0) << rows[i];
+      EXPECT_GT(std::stod(cells[ct]), 0.0) << rows[i];
+      EXPECT_GT(std::stod(cells[ra]), 0.0) << rows[i];
+    }
+    EXPECT_TRUE(fs::exists(dir_.file("j1/reference/lse-arena__000.json")));
+    EXPECT_TRUE(fs::exists(dir_.file("j1/reference/tiny__001.json")));
+  }
 
   // The experiment file travels with the results: bundled name kept, map path made absolute.
   const std::string copy = slurp(dir_.file("j1/experiment.yaml"));
