@@ -91,8 +91,9 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
-        "goals_abandoned,return_path_m,return_time_s,max_wheel_speed_mps,beams,planning_wall_s,"
-        "wall_s\n";
+        "goals_abandoned,return_path_m,return_time_s,max_wheel_speed_mps,beams,reachable_area_m2,"
+        "coverage_reachable,t50_s,t90_s,t99_s,path_50_m,path_90_m,path_99_m,tour_length_m,"
+        "tour_time_s,competitive_ratio_path,competitive_ratio_time,planning_wall_s,wall_s\n";
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
     const RunMetrics& m = r.metrics;
@@ -104,8 +105,18 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
        << ',' << m.fallbacks << ',' << m.contacts << ',' << m.holds << ',' << f6(m.time_held_s)
        << ',' << f6(m.time_stopped_s) << ',' << f6(m.time_driving_s) << ',' << f6(m.time_turning_s)
        << ',' << m.goals_abandoned << ',' << f6(m.return_path_m) << ',' << f6(m.return_time_s)
-       << ',' << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.planning_wall_s) << ','
-       << f6(m.wall_s) << '\n';
+       << ',' << f6(m.max_wheel_speed_mps) << ',' << m.beams << ',' << f6(m.reachable_area_m2)
+       << ',' << f6(m.coverage_reachable);
+    // A level never reached is an empty cell (null in run.json).
+    for (const auto& t : m.t_coverage_s) os << ',' << (t ? f6(*t) : std::string());
+    for (const auto& p : m.path_coverage_m) os << ',' << (p ? f6(*p) : std::string());
+    // The reference tour (exsim bench) and the competitive ratios; empty without one.
+    const auto cell = [&](const std::optional<double>& v) { return v ? f6(*v) : std::string(); };
+    os << ','
+       << cell(r.reference ? std::optional<double>(r.reference->tour_length_m) : std::nullopt)
+       << ',' << cell(r.reference ? std::optional<double>(r.reference->tour_time_s) : std::nullopt)
+       << ',' << cell(competitiveRatioPath(r)) << ',' << cell(competitiveRatioTime(r));
+    os << ',' << f6(m.planning_wall_s) << ',' << f6(m.wall_s) << '\n';
   }
   return os.str();
 }

@@ -47,6 +47,10 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 
 namespace {
 
+nlohmann::ordered_json opt(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json resultObject(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   nlohmann::ordered_json j;
@@ -60,6 +64,12 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["explored_area_m2"] = m.explored_area_m2;
   j["coverage"] = m.coverage;
   j["swept_coverage"] = m.swept_coverage;
+  j["reachable_area_m2"] = m.reachable_area_m2;
+  j["coverage_reachable"] = m.coverage_reachable;
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("t") + kCoverageLevelNames[k] + "_s"] = opt(m.t_coverage_s[k]);
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("path_") + kCoverageLevelNames[k] + "_m"] = opt(m.path_coverage_m[k]);
   j["stops"] = m.stops;
   j["replans"] = m.replans;
   nlohmann::ordered_json reasons;
@@ -82,6 +92,15 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["planning_wall_s"] = m.planning_wall_s;
   j["wall_s"] = m.wall_s;
   j["real_time_factor"] = m.wall_s > 0 ? m.exploration_time_s / m.wall_s : 0.0;
+  if (r.reference) {
+    const ReferenceSummary& t = *r.reference;
+    j["reference"] = {{"tour_length_m", t.tour_length_m},
+                      {"tour_time_s", t.tour_time_s},
+                      {"viewpoints", t.viewpoints},
+                      {"cover_solver", t.cover_solver},
+                      {"competitive_ratio_path", opt(competitiveRatioPath(r))},
+                      {"competitive_ratio_time", opt(competitiveRatioTime(r))}};
+  }
   return j;
 }
 
@@ -115,10 +134,12 @@ void writeRunDirectory(const std::string& dir, const RunResult& r, const SimConf
   }
   writeFileAtomically(dir + "/trajectory.csv", traj.str());
   std::ostringstream tl;
-  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage\n";
+  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage,"
+        "coverage_reachable\n";
   for (const auto& s : r.timeline) {
     tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
-       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << '\n';
+       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << ','
+       << num(s.coverage_reachable) << '\n';
   }
   writeFileAtomically(dir + "/timeline.csv", tl.str());
   std::ostringstream ev;
@@ -272,6 +293,16 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.explored_area_m2 = j.at("explored_area_m2").get<double>();
     m.coverage = j.at("coverage").get<double>();
     m.swept_coverage = j.value("swept_coverage", m.coverage);
+    m.reachable_area_m2 = j.value("reachable_area_m2", 0.0);
+    m.coverage_reachable = j.value("coverage_reachable", 0.0);
+    auto opt = [&](const std::string& key) -> std::optional<double> {
+      if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
+      return j.at(key).get<double>();
+    };
+    for (std::size_t k = 0; k < kCoverageLevels.size(); ++k) {
+      m.t_coverage_s[k] = opt(std::string("t") + kCoverageLevelNames[k] + "_s");
+      m.path_coverage_m[k] = opt(std::string("path_") + kCoverageLevelNames[k] + "_m");
+    }
     m.stops = wholeNumber<int>(path, j.at("stops"), "stops");
     m.replans = wholeNumber<int>(path, j.at("replans"), "replans");
     for (int i = 0; i < kReplanReasonCount; ++i) {
@@ -293,6 +324,15 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.return_time_s = j.value("return_time_s", 0.0);
     m.planning_wall_s = j.at("planning_wall_s").get<double>();
     m.wall_s = j.at("wall_s").get<double>();
+    if (j.contains("reference") && j.at("reference").is_object()) {
+      const auto& t = j.at("reference");
+      ReferenceSummary ref;
+      ref.tour_length_m = t.at("tour_length_m").get<double>();
+      ref.tour_time_s = t.at("tour_time_s").get<double>();
+      ref.viewpoints = wholeNumber<std::size_t>(path, t.at("viewpoints"), "reference.viewpoints");
+      ref.cover_solver = t.value("cover_solver", std::string());
+      r.reference = ref;
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not a complete run.json: " + e.what());
   }
@@ -303,6 +343,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
       const auto num = [&](std::size_t k) { return csvDouble(timeline, row, k); };
       TimelineSample t{num(0), num(1), num(2), num(3), csvCount(timeline, row, 4)};
       t.swept_coverage = row.cells.size() > 5 ? num(5) : t.coverage;
+      t.coverage_reachable = row.cells.size() > 6 ? num(6) : 0.0;
       r.timeline.push_back(t);
     }
     const std::string trajectory = run_dir + "/trajectory.csv";
