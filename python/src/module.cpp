@@ -52,7 +52,7 @@ pyb::object typedValue(const Parameter& p) {
 
 std::shared_ptr<const World> worldOf(pyb::handle map, const SimConfig& config) {
   if (pyb::isinstance<PyMap>(map)) return map.cast<const PyMap&>().world;
-  return loadWorld(pyb::str(map).cast<std::string>(), config.map);
+  return loadWorld(pyb::str(map).cast<std::string>(), config);
 }
 
 Pose2 poseOf(pyb::handle start) {
@@ -428,7 +428,7 @@ PYBIND11_MODULE(_exsim, m) {
     SimConfig config;
     applySetting(config, "map.resolution_m", std::to_string(resolution_m));
     applySetting(config, "map.unknown_as", unknown_as);
-    return PyMap{loadWorld(name, config.map)};
+    return PyMap{loadWorld(name, config)};
   });
 
   m.def("generate_map", [](const std::string& kind, std::uint64_t seed, double resolution_m) {

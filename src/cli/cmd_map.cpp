@@ -100,6 +100,32 @@ void show(const ShowArgs& a) {
             << " cells per pixel)\n";
 }
 
+struct ConvertArgs {
+  std::string map;
+  std::string out;
+  double resolution_m = 0.0;
+  double image_resolution_m = 0.0;
+  std::string unknown_as = "occupied";
+};
+
+// Writes any map's ground truth, resampled, in ROS form: how a map at another resolution (a
+// user's 0.5 m outdoor map, say) is made from a bundled one for tests and experiments.
+void convert(const ConvertArgs& a) {
+  MapLoadOptions opt;
+  opt.resolution_m = a.resolution_m;
+  opt.image_resolution_m = a.image_resolution_m;
+  opt.unknown_as = a.unknown_as == "free" ? UnknownAs::Free : UnknownAs::Occupied;
+  const LoadedMap m = loadMap(a.map, opt);
+  RawMap raw;
+  raw.geometry = m.truth.geometry();
+  raw.cells = Grid<CellState>(raw.geometry, CellState::Occupied);
+  for (std::size_t i = 0; i < m.truth.size(); ++i) raw.cells[i] = m.truth[i];
+  saveRosMap(a.out, raw);
+  const GridGeometry& g = raw.geometry;
+  std::cout << "wrote " << a.out << ".yaml and " << a.out << ".pgm: " << m.name << ", " << g.width
+            << " x " << g.height << " cells at " << formatNumber(g.resolution) << " m\n";
+}
+
 }  // namespace
 
 void addMapCommands(CLI::App& app) {
@@ -107,7 +133,7 @@ void addMapCommands(CLI::App& app) {
       "maps", "List the bundled maps: name, kind, size, resolution, cells and source");
   maps->callback(listMaps);
 
-  auto* map = app.add_subcommand("map", "Generate a map, or render any map to PNG");
+  auto* map = app.add_subcommand("map", "Generate a map, convert any map, or render it to PNG");
   map->require_subcommand(1);
 
   auto g = std::make_shared<GenerateArgs>();
@@ -144,6 +170,24 @@ void addMapCommands(CLI::App& app) {
   sh->add_option("--max-side", s->max_side, "Largest image side in pixels (default 2000)")
       ->check(CLI::Range(16, 20000));
   sh->callback([s] { show(*s); });
+
+  auto c = std::make_shared<ConvertArgs>();
+  auto* cv = map->add_subcommand(
+      "convert",
+      "Load a map, resample it and write its ground truth in ROS map_server form "
+      "(PREFIX.yaml + PREFIX.pgm)");
+  cv->add_option("map", c->map, "Bundled map name (see 'exsim maps') or map file path")->required();
+  cv->add_option("--out", c->out, "Output prefix: writes PREFIX.yaml and PREFIX.pgm")->required();
+  cv->add_option("--resolution", c->resolution_m,
+                 "Resample to this cell size in metres (default: the map's own; coarser = "
+                 "occupied wins)");
+  cv->add_option("--image-resolution", c->image_resolution_m,
+                 "Metres per pixel of a plain .png/.pgm image (required for those); "
+                 "rasterisation cell size of a HouseExpo .json (default 0.01)");
+  cv->add_option("--unknown-as", c->unknown_as,
+                 "What unknown pixels become in the ground truth (default occupied)")
+      ->check(CLI::IsMember({"free", "occupied"}));
+  cv->callback([c] { convert(*c); });
 }
 
 }  // namespace exsim::cli

@@ -53,7 +53,7 @@ void plan(const PlanArgs& a) {
   // The C-space of a run: robot radius plus the clearance margin, from the same config.
   SimConfig config = loadSimConfig(a.config, a.sets);
   if (a.robot_radius_m > 0.0) config.robot.radius_m = a.robot_radius_m;
-  MappingConfig mc = config.mapping();
+  MappingConfig mc = config.mapping(g.resolution);
   KnowledgeMap km(g, mc);
   const RotatingScanner scanner(sc);
   // The robot stands still, so beam k leaves at heading + beamAngle(k).

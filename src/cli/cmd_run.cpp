@@ -51,7 +51,15 @@ void addRunCommands(CLI::App& app) {
       throw InputError("strategy '" + args->strategy +
                        "' is driven by hand: use exsim view --operator (with --input-script to "
                        "replay timed keys)");
-    auto world = loadWorld(args->map, config.map);
+    auto world = loadWorld(args->map, config);
+    if (const double res = world->truth.geometry().resolution; res != world->native_resolution_m)
+      std::cerr << "exsim: map '" << world->name
+                << "': " << formatNumber(world->native_resolution_m) << " m cells simulated at "
+                << formatNumber(res) << " m (map.resolution_m: "
+                << (config.map.resolution_m == MapOptions::kAutoResolution
+                        ? std::string("auto")
+                        : formatNumber(config.map.resolution_m))
+                << ")\n";
     Pose2 pose;
     const bool explicit_start = start->count() > 0;
     if (explicit_start) {

@@ -50,7 +50,7 @@ void scan(const ScanArgs& a) {
   // The C-space of a run: robot radius plus the clearance margin, from the same config.
   SimConfig config = loadSimConfig(a.config, a.sets);
   if (a.robot_radius_m > 0.0) config.robot.radius_m = a.robot_radius_m;
-  MappingConfig mc = config.mapping();
+  MappingConfig mc = config.mapping(g.resolution);
   KnowledgeMap km(g, mc);
   const RotatingScanner scanner(sc);
   KnowledgeOverlay overlay;

@@ -86,7 +86,7 @@ void view(const ViewArgs& a, bool explicit_start, bool explicit_speed) {
   std::vector<std::string> sets = a.sets;
   if (!a.area.empty()) sets.push_back("exploration.area=" + a.area);
   o.config = loadSimConfig(a.config, sets);
-  o.world = loadWorld(a.map, o.config.map);
+  o.world = loadWorld(a.map, o.config);
   if (explicit_start) {
     o.start = parsePose(a.start, "--start");
   } else {

@@ -142,7 +142,7 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
     WorldSlot& slot = slots[map_index];
     std::lock_guard<std::mutex> lock(slot.mutex);
     if (!slot.world) {
-      slot.world = loadWorld(spec.maps[map_index], spec.config.map);
+      slot.world = loadWorld(spec.maps[map_index], spec.config);
       std::lock_guard<std::mutex> count(mutex);
       ++measured.worlds_loaded;
       measured.peak_worlds = std::max(measured.peak_worlds, ++alive);

@@ -6,7 +6,8 @@ namespace exsim {
 
 Pose2 startForSeed(const World& world, const SimConfig& config, std::uint64_t seed) {
   // One cell more than the C-space radius, so the start cell is traversable once scanned.
-  const double radius = config.mapping().robot_radius_m + world.truth.geometry().resolution;
+  const double radius = config.mapping(world.truth.geometry().resolution).robot_radius_m +
+                        world.truth.geometry().resolution;
   return drawStart(world, world.cachedStartCandidates(radius), seed);
 }
 

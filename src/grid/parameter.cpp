@@ -28,18 +28,25 @@ std::string limitsText(const Parameter& p) {
 }
 
 double parseNumber(const Parameter& p, const std::string& value, const std::string& where) {
+  for (const auto& [word, kv] : p.keywords)
+    if (value == word) return kv;
   double v = 0.0;
   const char* b = value.data();
   const char* e = b + value.size();
   auto [ptr, ec] = std::from_chars(b, e, v);
   if (ec != std::errc() || ptr != e || value.empty()) {
-    throw InputError(prefix(where) + p.key + ": expected a number, got '" + value + "'");
+    std::string words;
+    for (const auto& kw : p.keywords) words += ", " + kw.first;
+    throw InputError(prefix(where) + p.key + ": expected a number" + words + ", got '" + value +
+                     "'");
   }
   if (!std::isfinite(v))
     throw InputError(prefix(where) + p.key + ": expected a finite number, got '" + value + "'");
   if (v < p.min || v > p.max) {
+    std::string words;
+    for (const auto& kw : p.keywords) words += " or " + kw.first;
     throw InputError(prefix(where) + p.key + ": " + value +
-                     " is out of range, expected a value in " + limitsText(p));
+                     " is out of range, expected a value in " + limitsText(p) + words);
   }
   return v;
 }
@@ -90,7 +97,11 @@ void setParameter(const ParameterList& params, const std::string& key, const std
 }
 
 std::string parameterValue(const Parameter& p) {
-  if (auto* d = std::get_if<double*>(&p.target)) return formatNumber(**d);
+  if (auto* d = std::get_if<double*>(&p.target)) {
+    for (const auto& [word, v] : p.keywords)
+      if (**d == v) return word;
+    return formatNumber(**d);
+  }
   if (auto* i = std::get_if<int*>(&p.target)) return std::to_string(**i);
   if (auto* b = std::get_if<bool*>(&p.target)) return **b ? "true" : "false";
   return *std::get<std::string*>(p.target);

@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct Parameter {
   double max = std::numeric_limits<double>::infinity();
   /// For strings: the accepted values (empty = any).
   std::vector<std::string> choices = {};
+  /// For numbers: words that stand for a value outside the limits (map.resolution_m: auto).
+  std::vector<std::pair<std::string, double>> keywords = {};
 };
 
 using ParameterList = std::vector<Parameter>;

@@ -376,7 +376,7 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
     }
   };
   for (std::size_t m = 0; m < res.spec.maps.size(); ++m) {
-    const auto world = loadWorld(res.spec.maps[m], res.spec.config.map);
+    const auto world = loadWorld(res.spec.maps[m], res.spec.config);
     save(trajectoryFigure(res, m, *world, options), "trajectories_" + mapStem(res.spec.maps[m]));
   }
   save(barFigure(res, BarMetric::PathLength, options), "path_length");

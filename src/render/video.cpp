@@ -76,15 +76,15 @@ std::string capture(const std::vector<std::string>& argv, int* status) {
 // two levels up (DIR/runs/<run>/).
 std::shared_ptr<const World> replayWorld(const std::string& run_dir, const RunSpec& rs,
                                          const std::string& override_map) {
-  if (!override_map.empty()) return loadWorld(override_map, rs.config.map);
+  if (!override_map.empty()) return loadWorld(override_map, rs.config);
   if (findBundledMap(rs.map) || parseGeneratedMapName(rs.map) || fs::exists(rs.map))
-    return loadWorld(rs.map, rs.config.map);
+    return loadWorld(rs.map, rs.config);
   const fs::path experiment =
       fs::path(run_dir).lexically_normal().parent_path().parent_path() / "experiment.yaml";
   if (fs::exists(experiment)) {
     const ExperimentSpec spec = loadExperiment(experiment.string());
     for (const auto& m : spec.maps) {
-      if (fs::path(m).stem().string() == rs.map) return loadWorld(m, rs.config.map);
+      if (fs::path(m).stem().string() == rs.map) return loadWorld(m, rs.config);
     }
   }
   throw InputError(run_dir + "/run.json: map '" + rs.map +

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -11,9 +12,24 @@
 
 namespace exsim {
 
-MappingConfig SimConfig::mapping() const {
+double SimConfig::autoMaxCellM() const {
+  return std::min(0.05, robot.radius_m / 3.0);
+}
+
+double autoSimResolution(double native_m, std::size_t cells, double max_cell_m,
+                         std::size_t max_cells) {
+  if (!(native_m > max_cell_m)) return native_m;
+  // 1e-9: 0.5 / 0.05 is 10, not 10.000000000000002.
+  auto k = static_cast<std::size_t>(std::ceil(native_m / max_cell_m - 1e-9));
+  while (k > 1 &&
+         static_cast<double>(cells) * static_cast<double>(k * k) > static_cast<double>(max_cells))
+    --k;
+  return native_m / static_cast<double>(k);
+}
+
+MappingConfig SimConfig::mapping(double resolution_m) const {
   MappingConfig m;
-  m.robot_radius_m = robot.radius_m + clearance_margin_m;
+  m.robot_radius_m = robot.radius_m + std::max(clearance_margin_m, std::sqrt(2.0) * resolution_m);
   m.frontier = frontier;
   return m;
 }
@@ -108,8 +124,16 @@ ParameterList describeParameters(SimConfig& c) {
                  5.0});
   out.push_back({"sim.timeline_period_s", &c.limits.timeline_period_s,
                  "Period of timeline samples [s]", 1e-3, 1e4});
-  out.push_back({"map.resolution_m", &c.map.resolution_m,
-                 "Simulation resolution, 0 = the map's own [m]", 0.0, 10.0});
+  out.push_back(
+      {"map.resolution_m",
+       &c.map.resolution_m,
+       "Simulation resolution: auto = the map's own unless coarser than min(0.05 m, "
+       "robot radius / 3), then its cells split evenly to that; native (0) = the map's "
+       "own; a number resamples [m]",
+       0.0,
+       10.0,
+       {},
+       {{"auto", MapOptions::kAutoResolution}, {"native", MapOptions::kNativeResolution}}});
   out.push_back({"map.unknown_as",
                  &c.map.unknown_as,
                  "What unknown map pixels become",

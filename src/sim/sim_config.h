@@ -33,8 +33,17 @@ struct RunLimits {
 
 /// How a map file is turned into the simulated world.
 struct MapOptions {
-  /// Simulation resolution; 0 keeps the map's own. [Limit: >= 0] [Units: m]
-  double resolution_m = 0.0;
+  /// kAutoResolution (the config's "auto", the default): the map's own resolution if it is
+  /// fine enough for the robot (autoMaxCellM), else the map's cells split into k x k equal
+  /// cells, k the smallest that is (see autoSimResolution). kNativeResolution (0, "native"):
+  /// the map's own. A number: resampled to it (finer copies cells, coarser marks a cell
+  /// occupied if any cell it covers is). [Units: m]
+  double resolution_m = -1.0;
+  static constexpr double kAutoResolution = -1.0;
+  static constexpr double kNativeResolution = 0.0;
+  /// Under auto, the simulated grid is kept below this many cells (the split k is lowered);
+  /// coarser cells then still keep every rule sound (SimConfig::mapping). [Units: cells]
+  std::size_t auto_max_cells = std::size_t{40} * 1000 * 1000;
   /// What unknown input pixels become: "occupied" (default) or "free".
   std::string unknown_as = "occupied";
 };
@@ -93,11 +102,27 @@ struct SimConfig {
   /// an unknown id.
   StrategyParams strategyParams(const std::string& id) const;
 
-  /// The knowledge-map settings that follow from this config.
-  MappingConfig mapping() const;
+  /// The knowledge-map settings that follow from this config on a grid of 'resolution_m'
+  /// (0: any). The C-space radius is the robot radius plus the larger of the clearance margin
+  /// and a cell's diagonal: C-space judges cells by their centres, the body touches their
+  /// squares, and a body anywhere in a traversable cell must touch no known obstacle (on
+  /// coarse grids the margin alone does not cover it: at 0.5 m the body reaches 0.35 m into
+  /// a neighbour whose centre lies 0.5 m away). Unchanged up to margin / sqrt 2 (5.6 cm).
+  MappingConfig mapping(double resolution_m = 0.0) const;
   /// Throws InputError if fields contradict each other (e.g. cruise speed above V_m / 2).
   void validate() const;
+  /// The coarsest cell map.resolution_m: auto keeps: min(0.05 m, robot radius / 3). 5 cm is
+  /// the resolution of the bundled real maps and campus kinds, on which every strategy
+  /// completes; a small robot keeps three cells across its radius. [Units: m]
+  double autoMaxCellM() const;
 };
+
+/// The simulation resolution that map.resolution_m: auto picks for a map of 'native_m' cells
+/// and 'cells' cells: native_m if it is at most 'max_cell_m', else native_m / k for the
+/// smallest whole k with native_m / k <= max_cell_m (each map cell becomes k x k cells, so
+/// the map is copied exactly), k lowered (down to 1) while the grid would exceed 'max_cells'.
+double autoSimResolution(double native_m, std::size_t cells, double max_cell_m,
+                         std::size_t max_cells);
 
 /// Every settable key of 'config', pointing into it ("robot.max_wheel_speed_mps", ...).
 ParameterList describeParameters(SimConfig& config);

@@ -91,12 +91,24 @@ std::string fmt(const char* f, double a, double b = 0.0) {
 
 }  // namespace
 
-std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options) {
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options,
+                                       double auto_max_cell_m) {
+  const bool automatic = options.resolution_m == MapOptions::kAutoResolution;
   MapLoadOptions lo;
-  lo.resolution_m = options.resolution_m;
+  lo.resolution_m = automatic ? MapOptions::kNativeResolution : options.resolution_m;
   lo.unknown_as = options.unknown_as == "free" ? UnknownAs::Free : UnknownAs::Occupied;
   LoadedMap m = loadMap(name_or_path, lo);
-  return World::prepare(m.name, m.source, std::move(m.truth));
+  const double native = m.truth.geometry().resolution;
+  if (automatic) {
+    const double res =
+        autoSimResolution(native, m.truth.size(), auto_max_cell_m, options.auto_max_cells);
+    if (res != native) m.truth = resample(m.truth, res);
+  }
+  return World::prepare(m.name, m.source, std::move(m.truth), native);
+}
+
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const SimConfig& config) {
+  return loadWorld(name_or_path, config.map, config.autoMaxCellM());
 }
 
 Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& config,
@@ -106,7 +118,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
       strategy_(std::move(strategy)),
       record_(record),
       scanner_(config.scanner),
-      knowledge_(world_->truth.geometry(), config.mapping()),
+      knowledge_(world_->truth.geometry(), config.mapping(world_->truth.geometry().resolution)),
       follower_(config.robot, config.controller),
       start_(start),
       pose_(start) {

@@ -253,7 +253,11 @@ class Simulation {
   std::vector<RunEvent> events_;
 };
 
-/// Loads a map the way a run sees it (resolution and unknown handling from 'options').
-std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options);
+/// Loads a map the way a run sees it (resolution and unknown handling from 'options'; under
+/// auto, cells no coarser than 'auto_max_cell_m', see autoSimResolution).
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options,
+                                       double auto_max_cell_m = 0.05);
+/// loadWorld with the config's map options and its robot's auto bound (autoMaxCellM).
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const SimConfig& config);
 
 }  // namespace exsim

@@ -81,8 +81,11 @@ std::vector<float> squaredDistanceTransform(int width, int height,
   return out;
 }
 
-std::shared_ptr<const World> World::prepare(std::string name, std::string source, TruthMap truth) {
+std::shared_ptr<const World> World::prepare(std::string name, std::string source, TruthMap truth,
+                                            double native_resolution_m) {
   auto world = std::make_shared<World>();
+  world->native_resolution_m =
+      native_resolution_m > 0.0 ? native_resolution_m : truth.geometry().resolution;
   world->name = std::move(name);
   world->source = std::move(source);
   const GridGeometry& g = truth.geometry();

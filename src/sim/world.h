@@ -23,6 +23,8 @@ struct World {
   Grid<std::int32_t> component;
   /// Cells per component label.
   std::vector<std::size_t> component_size;
+  /// The map's own resolution, before map.resolution_m changed it. [Units: m]
+  double native_resolution_m = 0.0;
   /// Distance from each cell centre to the nearest occupied cell centre (or the border). [Units: m]
   Grid<float> clearance;
 
@@ -39,8 +41,10 @@ struct World {
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
   const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
 
-  /// Builds the components and the clearance of 'truth'.
-  static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth);
+  /// Builds the components and the clearance of 'truth'; 'native_resolution_m' (0: the
+  /// truth's) is the map's own resolution.
+  static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth,
+                                              double native_resolution_m = 0.0);
 };
 
 /// Cells that a robot of 'radius_m' may start on: free, clearance above the radius, in the
