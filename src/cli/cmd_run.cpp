@@ -73,6 +73,8 @@ void addRunCommands(CLI::App& app) {
     while (sim.step()) {
     }
     RunResult result = sim.result();
+    if (!result.stuck_reason.empty())
+      std::cerr << "exsim: run stuck: " << result.stuck_reason << "\n";
     if (!args->snapshot.empty()) {
       std::vector<Vec2> trail;
       for (const auto& s : result.trajectory) trail.push_back({s.pose.x, s.pose.y});

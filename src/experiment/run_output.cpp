@@ -55,6 +55,8 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
   j["seed"] = r.has_seed ? nlohmann::ordered_json(r.seed) : nlohmann::ordered_json(nullptr);
   j["start"] = {{"x", r.start.x}, {"y", r.start.y}, {"theta", r.start.theta}};
   j["status"] = runStatusName(r.status);
+  // Only stuck runs carry it, so the run.json of every other run is as before.
+  if (!r.stuck_reason.empty()) j["stuck_reason"] = r.stuck_reason;
   j["path_length_m"] = m.path_length_m;
   j["exploration_time_s"] = m.exploration_time_s;
   j["explored_area_m2"] = m.explored_area_m2;
@@ -266,6 +268,8 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
                         RunStatus::Stuck, RunStatus::Finished}) {
       if (status == runStatusName(s)) r.status = s;
     }
+    if (const auto it = j.find("stuck_reason"); it != j.end() && it->is_string())
+      r.stuck_reason = it->get<std::string>();
     RunMetrics& m = r.metrics;
     m.path_length_m = j.at("path_length_m").get<double>();
     m.exploration_time_s = j.at("exploration_time_s").get<double>();

@@ -556,6 +556,26 @@ TruthMap resample(const TruthMap& truth, double resolution_m) {
   return out;
 }
 
+namespace {
+
+// A generated map at the requested resolution: drawn at it directly, or, coarser than its
+// generator draws (0.1 m indoors), drawn at its default and resampled like any map.
+TruthMap generateAt(MapKind kind, std::uint64_t seed, const MapLoadOptions& options,
+                    const std::string& name) {
+  const bool coarser = options.resolution_m > coarsestResolution(kind);
+  const double draw = coarser ? 0.0 : options.resolution_m;
+  const GridGeometry g = generatedGeometry(kind, draw);
+  checkCellLimit("map '" + name + "' at " + formatNumber(g.resolution) + " m", g.size(),
+                 options.max_cells);
+  if (!coarser) return generateMap(kind, seed, draw);
+  const GridGeometry r = resampledGeometry(g, options.resolution_m);
+  checkCellLimit("map '" + name + "' at " + formatNumber(r.resolution) + " m", r.size(),
+                 options.max_cells);
+  return resample(generateMap(kind, seed, draw), options.resolution_m);
+}
+
+}  // namespace
+
 LoadedMap loadMap(const std::string& name_or_path, const MapLoadOptions& options) {
   if (!std::isfinite(options.resolution_m) || options.resolution_m < 0) {
     throw InputError("resolution_m: expected 0 (the map's own) or a number > 0 (metres), got " +
@@ -573,10 +593,7 @@ LoadedMap loadMap(const std::string& name_or_path, const MapLoadOptions& options
     out.name = name_or_path;
     out.kind = mapKindName(generated->kind);
     out.source = "generated: " + out.kind + " seed " + std::to_string(generated->seed);
-    const GridGeometry g = generatedGeometry(generated->kind, options.resolution_m);
-    checkCellLimit("map '" + out.name + "' at " + formatNumber(g.resolution) + " m", g.size(),
-                   options.max_cells);
-    out.truth = generateMap(generated->kind, generated->seed, options.resolution_m);
+    out.truth = generateAt(generated->kind, generated->seed, options, out.name);
     return out;
   }
   if (const auto bundled = findBundledMap(name_or_path)) {
@@ -586,10 +603,7 @@ LoadedMap loadMap(const std::string& name_or_path, const MapLoadOptions& options
     if (bundled->kind != "ros") {
       const MapKind kind = parseMapKind(bundled->kind);
       // A generated map is drawn at the requested resolution directly, not resampled.
-      const GridGeometry g = generatedGeometry(kind, options.resolution_m);
-      checkCellLimit("map '" + out.name + "' at " + formatNumber(g.resolution) + " m", g.size(),
-                     options.max_cells);
-      out.truth = generateMap(kind, kBundledMapSeed, options.resolution_m);
+      out.truth = generateAt(kind, kBundledMapSeed, options, out.name);
       return out;
     }
     raw = loadRosMap(bundled->source, options.max_cells);

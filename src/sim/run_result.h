@@ -108,6 +108,8 @@ struct RunResult {
   bool has_seed = false;
   Pose2 start;
   RunStatus status = RunStatus::Running;
+  /// Why a run ended stuck, in one line (empty otherwise): run.json's "stuck_reason".
+  std::string stuck_reason;
   RunMetrics metrics;
   std::vector<TrajectorySample> trajectory;
   std::vector<TimelineSample> timeline;

@@ -84,7 +84,7 @@ std::vector<std::uint8_t> polygonMask(const GridGeometry& g, const std::vector<V
 }
 
 std::string fmt(const char* f, double a, double b = 0.0) {
-  char buf[96];
+  char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b);
   return buf;
 }
@@ -228,8 +228,52 @@ void Simulation::end(RunStatus status) {
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                               std::pow(world_->truth.geometry().resolution, 2);
   metrics_.fallbacks = follower_.stats().fallbacks;
-  events_.push_back({time_s_, "end", runStatusName(status)});
+  events_.push_back({time_s_, "end",
+                     std::string(runStatusName(status)) +
+                         (status == RunStatus::Stuck ? ": " + stuck_reason_ : std::string())});
   recordTimeline();
+}
+
+std::string Simulation::diagnoseStuck() {
+  const GridGeometry& g = knowledge_.geometry();
+  const double idle_s = time_s_ - last_progress_s_;
+  const std::string at = fmt("at (%.2f, %.2f)", pose_.x, pose_.y);
+  // The robot's own place first: nowhere to plan from is the most basic reason.
+  const Cell robot = g.toCell(pose_.x, pose_.y);
+  if (planStart().x < 0) {
+    // How much room the truth gives the robot here, by its clearance (the truth is known to
+    // the simulation, not to the robot): the C-space needs more than the body.
+    const double clearance = g.contains(robot) ? world_->clearance.at(robot) : 0.0;
+    const double reach_m = config_.search.start_search_radius_m > 0.0
+                               ? config_.search.start_search_radius_m
+                               : 2.0 * knowledge_.config().robot_radius_m;
+    return fmt("the robot is outside the C-space: no known free cell within %.2f m keeps "
+               "%.2f m from every known obstacle",
+               reach_m, knowledge_.config().robot_radius_m) +
+           fmt(" (the map leaves %.2f m here) ", clearance) + at;
+  }
+  if (holding_) {
+    return fmt("the motion guard has held the robot for %.0f s", time_s_ - hold_since_s_) + " " +
+           at + " and no beam reveals the cells it waits for";
+  }
+  if (has_goal_) {
+    const Vec2 t = g.cellCenter(goal_frontier_);
+    return fmt("no new cell and no 0.25 m of motion for %.0f s on the way to the goal %.2f m "
+               "away ",
+               idle_s, std::hypot(t.x - pose_.x, t.y - pose_.y)) +
+           at;
+  }
+  // No goal and no plan: count what the search reaches (the reachable C-space).
+  const FrontierSearchResult r =
+      closestFrontier(knowledge_, robot, search_, config_.search, nullptr,
+                      goal_allowed_.empty() ? nullptr : goal_allowed_.data());
+  if (r.found)
+    return fmt("no goal for %.0f s though a valid frontier is %.2f m away ", idle_s, r.distance_m) +
+           at;
+  return fmt("no goal for %.0f s: the robot's C-space component has %.0f reachable cells and "
+             "no valid frontier ",
+             idle_s, static_cast<double>(r.cells_settled)) +
+         at;
 }
 
 double Simulation::sweptCoverage() const {
@@ -833,6 +877,7 @@ bool Simulation::step() {
   if (time_s_ >= config_.limits.time_limit_s) {
     end(RunStatus::Timeout);
   } else if (!strategy_->manual() && time_s_ - last_progress_s_ >= config_.limits.stuck_time_s) {
+    stuck_reason_ = diagnoseStuck();
     end(RunStatus::Stuck);
   }
   return status_ == RunStatus::Running;
@@ -844,6 +889,7 @@ RunResult Simulation::summary() const {
   r.map = world_->name;
   r.start = start_;
   r.status = status_;
+  r.stuck_reason = stuck_reason_;
   r.metrics = metrics_;
   r.metrics.fallbacks = follower_.stats().fallbacks;
   return r;

@@ -121,6 +121,9 @@ class Simulation {
   GuardVerdict guardHolds(const Pose2& next);
   void recordTimeline();
   void end(RunStatus status);
+  // Why the run is stuck, in one line, from what holds it now (see stuck_reason).
+  std::string diagnoseStuck();
+  std::string stuck_reason_;
   double coverage() const;
   double sweptCoverage() const;
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
