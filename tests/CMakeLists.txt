@@ -72,3 +72,10 @@ add_test(NAME install.consumer
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 900)
+# The robustness suite's quick subset (scripts/robustness.sh --quick, issue 20): coarse map
+# files under map.resolution_m: auto, forced 0.5 m cells, small and large robots, a 5 m
+# scanner; every run complete with 0 contacts or stuck with a stated reason. A few seconds.
+add_test(NAME robustness.quick
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/robustness.sh --quick --jobs 2
+                 --exsim $<TARGET_FILE:exsim> --out ${CMAKE_CURRENT_BINARY_DIR}/robustness_quick)
+set_tests_properties(robustness.quick PROPERTIES LABELS robustness TIMEOUT 600 PROCESSORS 2)
