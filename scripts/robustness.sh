@@ -94,13 +94,16 @@ else
   #    one map of each family (small arena, office, real SLAM office, outdoor coarse file),
   #    the four strategies: the cross product with every resolution would be ~1000 runs.
   mkmap campus-roads@0.5 campus-roads 0.5
+  #    The 150 x 100 m campus with a 5 m scanner takes longer than the default hour: 4 h.
   for m in turtlebot3-world office-cluttered willow-garage "$out/maps/campus-roads@0.5.yaml"; do
     name=$(basename "$m" .yaml)
+    long=""
+    case "$name" in campus-*) long=";sim.time_limit_s=14400" ;; esac
     for s in "${paper[@]}"; do
       add "$name/r0.15/$s" "$m" $s "robot.radius_m=0.15"
       add "$name/r0.6/$s" "$m" $s "robot.radius_m=0.6"
-      add "$name/range5/$s" "$m" $s "scanner.max_range_m=5"
-      add "$name/r0.6+range5/$s" "$m" $s "robot.radius_m=0.6;scanner.max_range_m=5"
+      add "$name/range5/$s" "$m" $s "scanner.max_range_m=5$long"
+      add "$name/r0.6+range5/$s" "$m" $s "robot.radius_m=0.6;scanner.max_range_m=5$long"
     done
   done
 fi

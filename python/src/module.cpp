@@ -46,6 +46,11 @@ SimConfig makeConfig(const std::string& file, const std::vector<std::string>& se
 }
 
 pyb::object typedValue(const Parameter& p) {
+  // A number set by a word ("auto") reads back as the word, as in exsim config.
+  if (const auto* d = std::get_if<double*>(&p.target)) {
+    for (const auto& [word, v] : p.keywords)
+      if (**d == v) return pyb::str(word);
+  }
   return std::visit(
       [](auto* v) -> pyb::object { return pyb::cast(*v); }, p.target);
 }
