@@ -188,5 +188,24 @@ TEST(StuckReason, RobotOutsideTheCSpaceSaysSo) {
   EXPECT_FALSE(nlohmann::json::parse(runResultJson(c, nullptr, -1)).contains("stuck_reason"));
 }
 
+// A guard that never releases would hold the robot until the run ends stuck. A 180 degree
+// scanner cannot see behind it, so holds on unknown space there must end after
+// guard.release_after_s: no hold lasts longer (obstacle holds end at once with a back-off).
+TEST(GuardRelease, HoldsOnUnseenSpaceEndAndTheRunCompletes) {
+  SimConfig config;
+  applySettings(config, {"scanner.preset=lms200", "guard.release_after_s=3"});
+  const auto world = loadWorld("simple@2", [] {
+    SimConfig c;
+    applySetting(c, "map.resolution_m", "0.05");
+    return c;
+  }());
+  for (const char* s : {"ssrg", "cr"}) {
+    const RunResult r = explore(world, config, s, startForSeed(*world, config, 3));
+    EXPECT_EQ(r.status, RunStatus::Complete) << s << ": " << r.stuck_reason;
+    EXPECT_EQ(r.metrics.contacts, 0) << s;
+    EXPECT_LE(r.metrics.time_held_s, r.metrics.holds * (3.0 + 0.1)) << s;
+  }
+}
+
 }  // namespace
 }  // namespace exsim
