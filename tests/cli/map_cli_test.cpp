@@ -173,3 +173,38 @@ TEST(MapCli, HelpWorksOnEachCommand) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+using exsim_cli_test::CliRun;
+using exsim_cli_test::exsim;
+using exsim_cli_test::q;
+using exsim_cli_test::TempDir;
+
+// `exsim map convert` writes a coarse copy of a map; `exsim run` on it under the default
+// map.resolution_m: auto simulates it at 5 cm and says so on stderr; forced coarse cells that
+// leave no start are refused with exit 2 and a reason.
+TEST(MapCli, ConvertWritesACoarseMapThatRunsUnderAuto) {
+  TempDir dir;
+  const CliRun c =
+      exsim(dir, "map convert nav2-depot --resolution 0.5 --out " + q(dir.file("depot")));
+  ASSERT_EQ(c.code, 0) << c.err;
+  const RawMap raw = loadRosMap(dir.file("depot.yaml"));
+  EXPECT_EQ(raw.geometry.resolution, 0.5);
+  EXPECT_EQ(raw.geometry.width, 61);
+  const CliRun r = exsim(dir, "run --map " + q(dir.file("depot.yaml")) + " --strategy cr --seed 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("0.5 m cells simulated at 0.05 m (map.resolution_m: auto)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("\"status\": \"complete\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"contacts\": 0"), std::string::npos) << r.out;
+  const CliRun bad = exsim(dir, "run --map lse-arena --strategy ssrg --set map.resolution_m=0.25");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("no free cell has room for the robot"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("at 0.25 m cells"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace exsim
