@@ -46,13 +46,18 @@ SimConfig makeConfig(const std::string& file, const std::vector<std::string>& se
 }
 
 pyb::object typedValue(const Parameter& p) {
+  // A number set by a word ("auto") reads back as the word, as in exsim config.
+  if (const auto* d = std::get_if<double*>(&p.target)) {
+    for (const auto& [word, v] : p.keywords)
+      if (**d == v) return pyb::str(word);
+  }
   return std::visit(
       [](auto* v) -> pyb::object { return pyb::cast(*v); }, p.target);
 }
 
 std::shared_ptr<const World> worldOf(pyb::handle map, const SimConfig& config) {
   if (pyb::isinstance<PyMap>(map)) return map.cast<const PyMap&>().world;
-  return loadWorld(pyb::str(map).cast<std::string>(), config.map);
+  return loadWorld(pyb::str(map).cast<std::string>(), config);
 }
 
 Pose2 poseOf(pyb::handle start) {
@@ -429,7 +434,7 @@ PYBIND11_MODULE(_exsim, m) {
     SimConfig config;
     applySetting(config, "map.resolution_m", std::to_string(resolution_m));
     applySetting(config, "map.unknown_as", unknown_as);
-    return PyMap{loadWorld(name, config.map)};
+    return PyMap{loadWorld(name, config)};
   });
 
   m.def("generate_map", [](const std::string& kind, std::uint64_t seed, double resolution_m) {

@@ -84,19 +84,31 @@ std::vector<std::uint8_t> polygonMask(const GridGeometry& g, const std::vector<V
 }
 
 std::string fmt(const char* f, double a, double b = 0.0) {
-  char buf[96];
+  char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b);
   return buf;
 }
 
 }  // namespace
 
-std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options) {
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options,
+                                       double auto_max_cell_m) {
+  const bool automatic = options.resolution_m == MapOptions::kAutoResolution;
   MapLoadOptions lo;
-  lo.resolution_m = options.resolution_m;
+  lo.resolution_m = automatic ? MapOptions::kNativeResolution : options.resolution_m;
   lo.unknown_as = options.unknown_as == "free" ? UnknownAs::Free : UnknownAs::Occupied;
   LoadedMap m = loadMap(name_or_path, lo);
-  return World::prepare(m.name, m.source, std::move(m.truth));
+  const double native = m.truth.geometry().resolution;
+  if (automatic) {
+    const double res =
+        autoSimResolution(native, m.truth.size(), auto_max_cell_m, options.auto_max_cells);
+    if (res != native) m.truth = resample(m.truth, res);
+  }
+  return World::prepare(m.name, m.source, std::move(m.truth), native);
+}
+
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const SimConfig& config) {
+  return loadWorld(name_or_path, config.map, config.autoMaxCellM());
 }
 
 Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& config,
@@ -106,7 +118,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
       strategy_(std::move(strategy)),
       record_(record),
       scanner_(config.scanner),
-      knowledge_(world_->truth.geometry(), config.mapping()),
+      knowledge_(world_->truth.geometry(), config.mapping(world_->truth.geometry().resolution)),
       follower_(config.robot, config.controller),
       start_(start),
       pose_(start) {
@@ -226,7 +238,9 @@ void Simulation::end(RunStatus status) {
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                               std::pow(world_->truth.geometry().resolution, 2);
   metrics_.fallbacks = follower_.stats().fallbacks;
-  events_.push_back({time_s_, "end", runStatusName(status)});
+  events_.push_back({time_s_, "end",
+                     std::string(runStatusName(status)) +
+                         (status == RunStatus::Stuck ? ": " + stuck_reason_ : std::string())});
   recordTimeline();
 }
 
@@ -253,6 +267,46 @@ void Simulation::checkManualFrontiersLeft() {
   no_frontier_left_ = true;
   events_.push_back(
       {time_s_, "no_frontier_left", std::to_string(r.cells_settled) + " cells searched"});
+}
+
+std::string Simulation::diagnoseStuck() {
+  const GridGeometry& g = knowledge_.geometry();
+  const double idle_s = time_s_ - last_progress_s_;
+  const std::string at = fmt("at (%.2f, %.2f)", pose_.x, pose_.y);
+  // The robot's own place first: nowhere to plan from is the most basic reason.
+  const Cell robot = g.toCell(pose_.x, pose_.y);
+  if (planStart().x < 0) {
+    // How much room the truth gives the robot here, by its clearance (the truth is known to
+    // the simulation, not to the robot): the C-space needs more than the body.
+    const double clearance = g.contains(robot) ? world_->clearance.at(robot) : 0.0;
+    const double reach_m = startSearchRadiusCells(knowledge_, config_.search) * g.resolution;
+    return fmt("the robot is outside the C-space: no known free cell within %.2f m keeps "
+               "%.2f m from every known obstacle",
+               reach_m, knowledge_.config().robot_radius_m) +
+           fmt(" (the map leaves %.2f m here) ", clearance) + at;
+  }
+  if (holding_) {
+    return fmt("the motion guard has held the robot for %.0f s", time_s_ - hold_since_s_) + " " +
+           at + " and no beam reveals the cells it waits for";
+  }
+  if (has_goal_) {
+    const Vec2 t = g.cellCenter(goal_frontier_);
+    return fmt("no new cell and no 0.25 m of motion for %.0f s on the way to the goal %.2f m "
+               "away ",
+               idle_s, std::hypot(t.x - pose_.x, t.y - pose_.y)) +
+           at;
+  }
+  // No goal and no plan: count what the search reaches (the reachable C-space).
+  const FrontierSearchResult r =
+      closestFrontier(knowledge_, robot, search_, config_.search, nullptr,
+                      goal_allowed_.empty() ? nullptr : goal_allowed_.data());
+  if (r.found)
+    return fmt("no goal for %.0f s though a valid frontier is %.2f m away ", idle_s, r.distance_m) +
+           at;
+  return fmt("no goal for %.0f s: the robot's C-space component has %.0f reachable cells and "
+             "no valid frontier ",
+             idle_s, static_cast<double>(r.cells_settled)) +
+         at;
 }
 
 double Simulation::sweptCoverage() const {
@@ -883,6 +937,7 @@ bool Simulation::step() {
   if (time_s_ >= config_.limits.time_limit_s) {
     end(RunStatus::Timeout);
   } else if (!strategy_->manual() && time_s_ - last_progress_s_ >= config_.limits.stuck_time_s) {
+    stuck_reason_ = diagnoseStuck();
     end(RunStatus::Stuck);
   }
   return status_ == RunStatus::Running;
@@ -894,6 +949,7 @@ RunResult Simulation::summary() const {
   r.map = world_->name;
   r.start = start_;
   r.status = status_;
+  r.stuck_reason = stuck_reason_;
   r.metrics = metrics_;
   r.metrics.fallbacks = follower_.stats().fallbacks;
   return r;

@@ -137,6 +137,9 @@ class Simulation {
   void checkManualFrontiersLeft();
   // Records the first time coverage_reachable passes each of kCoverageLevels.
   void updateCoverageLevels();
+  // Why the run is stuck, in one line, from what holds it now (see stuck_reason).
+  std::string diagnoseStuck();
+  std::string stuck_reason_;
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
   mutable std::size_t swept_blocks_seen_ = 0;
   mutable std::size_t swept_free_cells_ = 0;
@@ -278,7 +281,11 @@ class Simulation {
   std::vector<RunEvent> events_;
 };
 
-/// Loads a map the way a run sees it (resolution and unknown handling from 'options').
-std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options);
+/// Loads a map the way a run sees it (resolution and unknown handling from 'options'; under
+/// auto, cells no coarser than 'auto_max_cell_m', see autoSimResolution).
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const MapOptions& options,
+                                       double auto_max_cell_m = 0.05);
+/// loadWorld with the config's map options and its robot's auto bound (autoMaxCellM).
+std::shared_ptr<const World> loadWorld(const std::string& name_or_path, const SimConfig& config);
 
 }  // namespace exsim
