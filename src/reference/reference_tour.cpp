@@ -284,6 +284,11 @@ IlpResult ilpCover(const std::vector<std::vector<std::uint32_t>>& sets, std::siz
     act.push_back(by_size[k]);
   }
   long budget = options.ilp_work_limit;
+  // GLPK keeps an environment per thread until glp_free_env(): free it when the cover is
+  // done, or every bench worker thread leaks it (LeakSanitizer).
+  struct GlpkEnvironment {
+    ~GlpkEnvironment() { glp_free_env(); }
+  } environment;
   glp_term_out(GLP_OFF);
   for (int round = 0; round < 40; ++round) {
     // Past this many rows a round's branch and bound costs more than the bound it improves.
