@@ -119,7 +119,8 @@ runone() {  # LINE
   local f="$out/runs/${id//\//__}"
   local rc=0
   "$exsim" "${args[@]}" >"$f.json" 2>"$f.err" || rc=$?
-  /usr/bin/python3 - "$id" "$rc" "$f.json" "$f.err" "$sets" <<'EOF'
+  # One row file per run: parallel workers writing rows to one shared stream can interleave.
+  /usr/bin/python3 - "$id" "$rc" "$f.json" "$f.err" "$sets" >"$f.row" <<'EOF'
 import json, sys
 rid, rc, jf, ef, sets = sys.argv[1:]
 err = open(ef).read().strip().replace("\t", " ").replace("\n", " / ")
@@ -132,16 +133,16 @@ if j is None:
 else:
     print("\t".join([rid, sets, j["status"], "%.3f" % j["coverage"], str(j["contacts"]),
                      str(j["holds"]), "%.0f" % j["exploration_time_s"], "%.1f" % j["wall_s"],
-                     j.get("stuck_reason", "") or err]))
+                     (j.get("stuck_reason", "") or err).replace("\t", " ")]))
 EOF
 }
 export -f runone
 export exsim out
 
 start=$(date +%s)
-tr '\n' '\0' <"$plan" | xargs -0 -P "$jobs" -I{} bash -c 'runone "$@"' _ {} >"$out/runs.tsv.tmp"
-sort "$out/runs.tsv.tmp" >"$out/runs.tsv"
-rm -f "$out/runs.tsv.tmp"
+rm -f "$out"/runs/*.row
+tr '\n' '\0' <"$plan" | xargs -0 -P "$jobs" -I{} bash -c 'runone "$@"' _ {}
+cat "$out"/runs/*.row | sort >"$out/runs.tsv"
 elapsed=$(($(date +%s) - start))
 
 /usr/bin/python3 - "$out/runs.tsv" "$out/robustness.md" "$elapsed" "$quick" <<'EOF'
