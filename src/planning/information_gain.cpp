@@ -63,7 +63,8 @@ double InformationGainCache::gain(const KnowledgeMap& map, Cell cell) {
   const auto key = static_cast<std::uint32_t>(g.index(cell));
   const auto it = entries_.find(key);
   if (it != entries_.end() && it->second.known == known) return it->second.gain;
-  if (rays_.resolution() != g.resolution) rays_ = GainRays(range_m_, g.resolution);
+  if (rays_.resolution() != g.resolution || rays_.range() != range_m_)
+    rays_ = GainRays(range_m_, g.resolution);
   const double a = informationGain(map, cell, rays_);
   entries_[key] = {a, known};
   ++computed_;

@@ -256,6 +256,10 @@ TEST(InformationGain, TheCacheRecomputesExactlyWhenCellsInRangeBecomeKnown) {
   EXPECT_EQ(cache.computed(), 2u);
   EXPECT_DOUBLE_EQ(b, informationGain(map, c, 2.0));
   EXPECT_LT(b, a);
+  // A new range: rays of that range, not the old ones.
+  cache.reset(3.0);
+  EXPECT_DOUBLE_EQ(cache.gain(map, c), informationGain(map, c, 3.0));
+  EXPECT_GT(cache.gain(map, c), b);
 }
 
 TEST(KnowledgeMap, TileCountsAreTheKnownCellsOfTheirTiles) {
@@ -292,27 +296,31 @@ std::shared_ptr<const World> simpleWorld() {
 class UnreachableFirstSelector final : public GoalSelector {
  public:
   std::optional<Goal> choose(GoalContext& ctx) override {
-    const GridGeometry& g = ctx.knowledge().geometry();
     const Cell corner{1, 1};  // inside the outer wall: never traversable
     if (ctx.allowed(corner)) return Goal{corner, corner};
     const FrontierSearchResult& r = ctx.closestFrontier();
     if (!r.found) return std::nullopt;
-    (void)g;
     return Goal{r.goal, r.frontier};
   }
 };
 
-TEST(GoalSelectionRuns, AnUnreachableGoalIsAbandonedAndTheRunCompletes) {
+// Registers 'Selector' (stop and scan at each goal) under 'id' once: the one-file path of a
+// user's strategy.
+template <class Selector>
+void registerTestSelector(const std::string& id, const std::string& description) {
   StrategyRegistry& reg = strategyRegistry();
-  if (!reg.contains("test-unreachable-first")) {
-    StrategyInfo info;
-    info.id = "test-unreachable-first";
-    info.description = "tests: an unreachable goal first";
-    info.selector = "test-unreachable-first";
-    info.timing = {true, false};
-    reg.addSelector(
-        info, [](const StrategyParams&) { return std::make_unique<UnreachableFirstSelector>(); });
-  }
+  if (reg.contains(id)) return;
+  StrategyInfo info;
+  info.id = id;
+  info.description = description;
+  info.selector = id;
+  info.timing = {true, false};
+  reg.addSelector(info, [](const StrategyParams&) { return std::make_unique<Selector>(); });
+}
+
+TEST(GoalSelectionRuns, AnUnreachableGoalIsAbandonedAndTheRunCompletes) {
+  registerTestSelector<UnreachableFirstSelector>("test-unreachable-first",
+                                                 "tests: an unreachable goal first");
   SimConfig config;
   auto w = simpleWorld();
   const RunResult r =
@@ -348,20 +356,12 @@ class UnreachableGoalsSelector final : public GoalSelector {
 };
 
 TEST(GoalSelectionRuns, ASelectorOfUnreachableGoalsStillExploresTheMap) {
-  StrategyRegistry& reg = strategyRegistry();
-  if (!reg.contains("test-always-unreachable")) {
-    StrategyInfo info;
-    info.id = "test-always-unreachable";
-    info.description = "tests: every goal unreachable";
-    info.selector = "test-always-unreachable";
-    info.timing = {true, false};
-    reg.addSelector(
-        info, [](const StrategyParams&) { return std::make_unique<UnreachableGoalsSelector>(); });
-  }
+  registerTestSelector<UnreachableGoalsSelector>(
+      "test-unreachable-goals", "tests: unreachable goals first, then the closest frontier");
   SimConfig config;
   auto w = simpleWorld();
   const Pose2 start = startForSeed(*w, config, 1);
-  const RunResult r = runExploration(w, config, "test-always-unreachable", start);
+  const RunResult r = runExploration(w, config, "test-unreachable-goals", start);
   const RunResult closest = runExploration(w, config, "ssrg", start);
   EXPECT_EQ(r.status, RunStatus::Complete);
   EXPECT_EQ(r.metrics.contacts, 0);
