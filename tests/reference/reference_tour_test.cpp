@@ -6,20 +6,10 @@
 
 #include "sim/reachable.h"
 
+#include "support/walled_rectangles.h"
+
 namespace exsim {
 namespace {
-
-TruthMap room(int w, int h, double res) {
-  TruthMap t(GridGeometry{res, 0, 0, w, h}, CellState::Free);
-  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
-  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
-  return t;
-}
-
-void box(TruthMap& t, int x0, int y0, int x1, int y1) {
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) t.at({x, y}) = CellState::Occupied;
-}
 
 SimConfig rangeConfig(double range_m) {
   SimConfig c;
@@ -61,7 +51,7 @@ void expectEveryObservableCellSeen(const TruthMap& t, const ReferenceTour& tour,
 // to about x = 15 suffices: the optimum is known by construction.
 TEST(ReferenceTour, StraightCorridorIsWithinAStatedFactorOfTheOptimum) {
   const double res = 0.05;
-  const TruthMap t = room(402, 26, res);  // 20 m x 1.2 m inside
+  const TruthMap t = exsim_test::walledRoom(402, 26, res);  // 20 m x 1.2 m inside
   const SimConfig c = rangeConfig(5.0);
   const Pose2 start{1.0, 0.65, 0.0};
   auto w = World::prepare("corridor", "test", t);
@@ -89,7 +79,7 @@ TEST(ReferenceTour, StraightCorridorIsWithinAStatedFactorOfTheOptimum) {
 TEST(ReferenceTour, LShapedCorridorSeesEverythingAndRoundsTheCorner) {
   const double res = 0.05;
   TruthMap t(GridGeometry{res, 0, 0, 230, 230}, CellState::Occupied);
-  box(t, 0, 0, 229, 229);
+  exsim_test::occupyBox(t, 0, 0, 229, 229);
   for (int y = 1; y <= 24; ++y)
     for (int x = 1; x <= 224; ++x) t.at({x, y}) = CellState::Free;  // leg 1: y in (0.05, 1.25)
   for (int y = 1; y <= 224; ++y)
@@ -110,10 +100,10 @@ TEST(ReferenceTour, LShapedCorridorSeesEverythingAndRoundsTheCorner) {
 // A cluttered room: every observable cell seen, the ILP never worse than greedy, and the same
 // result twice (deterministic).
 TEST(ReferenceTour, ClutteredRoomIsCoveredAndDeterministic) {
-  TruthMap t = room(120, 90, 0.05);
-  box(t, 30, 20, 40, 30);
-  box(t, 70, 50, 75, 80);
-  box(t, 55, 1, 56, 45);  // a half wall
+  TruthMap t = exsim_test::walledRoom(120, 90, 0.05);
+  exsim_test::occupyBox(t, 30, 20, 40, 30);
+  exsim_test::occupyBox(t, 70, 50, 75, 80);
+  exsim_test::occupyBox(t, 55, 1, 56, 45);  // a half wall
   const SimConfig c = rangeConfig(30.0);
   auto w = World::prepare("room", "test", t);
   const Pose2 start{1.0, 1.0, 0.3};
@@ -133,7 +123,7 @@ TEST(ReferenceTour, ClutteredRoomIsCoveredAndDeterministic) {
 }
 
 TEST(ReferenceTour, StartInAWallIsAnError) {
-  TruthMap t = room(40, 40, 0.05);
+  TruthMap t = exsim_test::walledRoom(40, 40, 0.05);
   auto w = World::prepare("room", "test", t);
   EXPECT_THROW(computeReferenceTour(*w, SimConfig{}, {0.01, 0.01, 0.0}), std::exception);
 }

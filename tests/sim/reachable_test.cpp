@@ -7,26 +7,16 @@
 #include "experiment/single_run.h"
 #include "sim/world.h"
 
+#include "support/walled_rectangles.h"
+
 namespace exsim {
 namespace {
-
-TruthMap room(int w, int h, double res) {
-  TruthMap t(GridGeometry{res, 0, 0, w, h}, CellState::Free);
-  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
-  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
-  return t;
-}
-
-void box(TruthMap& t, int x0, int y0, int x1, int y1) {
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) t.at({x, y}) = CellState::Occupied;
-}
 
 // Two rooms: the left one 'left_w' cells wide, a wall at x = left_w with a door of 'door'
 // cells in its middle.
 TruthMap twoRooms(int left_w, int right_w, int h, int door, double res) {
-  TruthMap t = room(left_w + right_w + 1, h, res);
-  box(t, left_w, 0, left_w, h - 1);
+  TruthMap t = exsim_test::walledRoom(left_w + right_w + 1, h, res);
+  exsim_test::occupyBox(t, left_w, 0, left_w, h - 1);
   for (int y = h / 2 - door / 2; y < h / 2 - door / 2 + door; ++y)
     t.at({left_w, y}) = CellState::Free;
   return t;
@@ -56,7 +46,7 @@ Compared compare(const TruthMap& t, Cell start, double radius, double range) {
 }
 
 TEST(Reachable, EmptyRoomSeesEveryFreeCell) {
-  const TruthMap t = room(60, 40, 0.05);
+  const TruthMap t = exsim_test::walledRoom(60, 40, 0.05);
   const auto r = computeReachableObservable(t, {30, 20}, 0.4, 30.0);
   std::size_t free = 0;
   for (std::size_t i = 0; i < t.size(); ++i) free += t[i] == CellState::Free;
@@ -71,10 +61,11 @@ TEST(Reachable, MatchesBruteForceOnClutteredRooms) {
   std::mt19937_64 rng(11);
   std::size_t total_brute = 0, total_fast = 0;
   for (int trial = 0; trial < 6; ++trial) {
-    TruthMap t = room(70, 50, 0.05);
+    TruthMap t = exsim_test::walledRoom(70, 50, 0.05);
     for (int k = 0; k < 9; ++k) {
       const int x = 3 + static_cast<int>(rng() % 62), y = 3 + static_cast<int>(rng() % 42);
-      box(t, x, y, x + static_cast<int>(rng() % 5), y + static_cast<int>(rng() % 5));
+      exsim_test::occupyBox(t, x, y, x + static_cast<int>(rng() % 5),
+                            y + static_cast<int>(rng() % 5));
     }
     const auto w = World::prepare("t", "test", t);
     const auto starts = startCandidates(*w, 0.45);
@@ -96,7 +87,7 @@ TEST(Reachable, MatchesBruteForceOnClutteredRooms) {
 // it is observable, so the reachable area is much smaller than the free component.
 TEST(Reachable, NarrowDoorLeavesTheFarRoomMostlyUnseen) {
   TruthMap t = twoRooms(40, 80, 50, 8, 0.05);  // door 0.4 m, robot 0.8 m wide
-  box(t, 50, 8, 50, 41);                       // a screen 0.5 m behind the door
+  exsim_test::occupyBox(t, 50, 8, 50, 41);     // a screen 0.5 m behind the door
   const Compared c = compare(t, {20, 25}, 0.40, 30.0);
   EXPECT_EQ(c.extra, 0u);
   EXPECT_GE(static_cast<double>(c.fast), 0.98 * static_cast<double>(c.brute));
@@ -124,7 +115,8 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   TruthMap t(GridGeometry{0.05, 0, 0, 64, 48}, CellState::Free);
   for (int k = 0; k < 12; ++k) {
     const int x = static_cast<int>(rng() % 60), y = static_cast<int>(rng() % 44);
-    box(t, x, y, x + static_cast<int>(rng() % 4), y + static_cast<int>(rng() % 4));
+    exsim_test::occupyBox(t, x, y, x + static_cast<int>(rng() % 4),
+                          y + static_cast<int>(rng() % 4));
   }
   const auto w = World::prepare("t", "test", t);
   for (const Cell s : {Cell{32, 24}, Cell{2, 2}, Cell{60, 40}}) {
@@ -136,7 +128,7 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
 }
 
 TEST(Reachable, StartOffCSpaceGrowsFromTheNearestCSpaceCell) {
-  const TruthMap t = room(60, 40, 0.05);
+  const TruthMap t = exsim_test::walledRoom(60, 40, 0.05);
   const auto r = computeReachableObservable(t, {2, 2}, 0.4, 30.0);
   EXPECT_GT(r.reachable_cells, 0u);
 }

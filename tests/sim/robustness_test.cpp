@@ -16,15 +16,10 @@
 #include "sim/simulation.h"
 #include "support/temp_dir.h"
 
+#include "support/walled_rectangles.h"
+
 namespace exsim {
 namespace {
-
-TruthMap room(int w, int h, double res) {
-  TruthMap t(GridGeometry{res, 0, 0, w, h}, CellState::Free);
-  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
-  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
-  return t;
-}
 
 RunResult explore(std::shared_ptr<const World> world, const SimConfig& config,
                   const std::string& strategy, Pose2 start) {
@@ -81,7 +76,7 @@ TEST(AutoResolution, LoadsACoarseMapFileAtFiveCentimetres) {
   RawMap raw;
   raw.geometry = GridGeometry{0.5, 0, 0, 24, 16};
   raw.cells = Grid<CellState>(raw.geometry, CellState::Free);
-  const TruthMap t = room(24, 16, 0.5);
+  const TruthMap t = exsim_test::walledRoom(24, 16, 0.5);
   for (std::size_t i = 0; i < t.size(); ++i) raw.cells[i] = t[i];
   const std::string prefix = (dir.path() / "coarse").string();
   saveRosMap(prefix, raw);
@@ -129,7 +124,7 @@ TEST(CoarseCells, ForcedHalfMetreCellsCompleteWithoutContacts) {
 // A room with a wall and a doorway, drawn at 0.25 m: with auto it runs at 5 cm and every
 // paper strategy explores both rooms.
 TEST(CoarseCells, CoarseMapWithDoorwayCompletesUnderAuto) {
-  TruthMap t = room(64, 32, 0.25);
+  TruthMap t = exsim_test::walledRoom(64, 32, 0.25);
   for (int y = 0; y < 32; ++y) t.at({32, y}) = CellState::Occupied;
   for (int y = 14; y < 19; ++y) t.at({32, y}) = CellState::Free;  // a 1.25 m doorway
   const auto coarse = World::prepare("two-rooms", "test", t);
@@ -165,7 +160,7 @@ TEST(ImageEdge, FreeSpaceRunningIntoTheBorderCompletes) {
 // into a room the scanner sees through it: valid frontiers are left, but the robot can plan
 // from nowhere. The run ends stuck, and says why, in run.json and the end event.
 TEST(StuckReason, RobotOutsideTheCSpaceSaysSo) {
-  TruthMap t = room(240, 100, 0.05);
+  TruthMap t = exsim_test::walledRoom(240, 100, 0.05);
   for (int x = 1; x < 120; ++x) {
     for (int y = 1; y < 99; ++y)
       if (y < 42 || y > 57) t.at({x, y}) = CellState::Occupied;  // rows 42..57: 0.8 m
@@ -182,7 +177,7 @@ TEST(StuckReason, RobotOutsideTheCSpaceSaysSo) {
   EXPECT_EQ(r.events.back().kind, "end");
   EXPECT_EQ(r.events.back().detail, "stuck: " + r.stuck_reason);
   // A complete run carries no stuck_reason (its run.json, and the golden hashes, unchanged).
-  const auto open = World::prepare("room", "test", room(100, 80, 0.05));
+  const auto open = World::prepare("room", "test", exsim_test::walledRoom(100, 80, 0.05));
   const RunResult c = explore(open, SimConfig{}, "ssrg", {2.5, 2.0, 0.0});
   ASSERT_EQ(c.status, RunStatus::Complete);
   EXPECT_FALSE(nlohmann::json::parse(runResultJson(c, nullptr, -1)).contains("stuck_reason"));

@@ -13,6 +13,7 @@
 #include "grid/error.h"
 #include "robot/contact.h"
 #include "strategy/operator_strategy.h"
+#include "support/walled_rectangles.h"
 
 namespace exsim {
 namespace {
@@ -270,10 +271,7 @@ TEST(Simulation, TimeoutAndBadStartsAreReported) {
 TEST(Simulation, AManualRunEndsByItselfOnceNoFrontierIsReachable) {
   // A closed 3 x 2 m room: the operator stands still, the first scan sees all of it, and the
   // simulation (not the viewer) ends the run a few checks later, with coverage kept by itself.
-  TruthMap t(GridGeometry{0.02, 0, 0, 150, 100}, CellState::Free);
-  for (int x = 0; x < 150; ++x) t.at({x, 0}) = t.at({x, 99}) = CellState::Occupied;
-  for (int y = 0; y < 100; ++y) t.at({0, y}) = t.at({149, y}) = CellState::Occupied;
-  auto w = World::prepare("room", "test", std::move(t));
+  auto w = World::prepare("room", "test", exsim_test::walledRoom(150, 100, 0.02));
   SimConfig config;
   Simulation sim(w, config, defaultStrategyRegistry().create(kOperatorStrategyId), {1.5, 1.0, 0.0});
   sim.setManualCommand(0.0, 0.0);

@@ -8,15 +8,10 @@
 #include "grid/error.h"
 #include "robot/contact.h"
 
+#include "support/walled_rectangles.h"
+
 namespace exsim {
 namespace {
-
-TruthMap room(int w, int h, double res) {
-  TruthMap t(GridGeometry{res, 0, 0, w, h}, CellState::Free);
-  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
-  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
-  return t;
-}
 
 TEST(DistanceTransform, EqualsBruteForceOnRandomSites) {
   std::mt19937_64 rng(7);
@@ -48,7 +43,7 @@ TEST(DistanceTransform, EqualsBruteForceOnRandomSites) {
 }
 
 TEST(World, ComponentsAreFourConnected) {
-  TruthMap t = room(10, 10, 0.1);
+  TruthMap t = exsim_test::walledRoom(10, 10, 0.1);
   // A wall with only a diagonal gap: two components, since a diagonal is no way through.
   for (int y = 0; y < 10; ++y) t.at({5, y}) = CellState::Occupied;
   t.at({5, 4}) = CellState::Free;  // a real 4-connected gap joins them
@@ -62,7 +57,7 @@ TEST(World, ComponentsAreFourConnected) {
 }
 
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
-  auto w = World::prepare("t", "test", room(21, 11, 0.05));
+  auto w = World::prepare("t", "test", exsim_test::walledRoom(21, 11, 0.05));
   EXPECT_NEAR(w->clearance.at({10, 5}), 5 * 0.05, 1e-6);
   EXPECT_NEAR(w->clearance.at({1, 1}), 0.05, 1e-6);
   EXPECT_EQ(w->clearance.at({0, 0}), 0.0f);
@@ -71,7 +66,7 @@ TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
 TEST(World, DiscSurelyClearOnlyWhenTheDiscTouchesNothing) {
   std::mt19937_64 rng(3);
   for (const double res : {0.01, 0.05}) {
-    TruthMap t = room(90, 70, res);
+    TruthMap t = exsim_test::walledRoom(90, 70, res);
     for (std::size_t i = 0; i < t.size(); ++i)
       if (rng() % 150 == 0) t[i] = CellState::Occupied;
     auto w = World::prepare("t", "test", t);
@@ -89,7 +84,7 @@ TEST(World, DiscSurelyClearOnlyWhenTheDiscTouchesNothing) {
 }
 
 TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
-  auto w = World::prepare("t", "test", room(200, 120, 0.05));
+  auto w = World::prepare("t", "test", exsim_test::walledRoom(200, 120, 0.05));
   const auto cand = startCandidates(*w, 0.38);
   ASSERT_FALSE(cand.empty());
   for (const auto c : cand) EXPECT_GT(w->clearance[c], 0.38f);
@@ -101,7 +96,7 @@ TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
 }
 
 TEST(StartPoses, LargestRegionOnly) {
-  TruthMap t = room(200, 100, 0.05);
+  TruthMap t = exsim_test::walledRoom(200, 100, 0.05);
   for (int y = 0; y < 100; ++y)
     t.at({40, y}) = CellState::Occupied;  // small room x<40, big room x>40
   auto w = World::prepare("t", "test", t);

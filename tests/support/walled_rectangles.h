@@ -1,6 +1,6 @@
 #pragma once
 
-// A random test world: a walled grid with random occupied rectangles.
+// Test worlds: walled rooms, occupied boxes, and a walled grid with random rectangles.
 #include <algorithm>
 #include <random>
 
@@ -11,6 +11,21 @@ namespace exsim_test {
 /// lo + (hi - lo) u for u uniform in [0, 1) from 'rng'.
 inline double uniformIn(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+}
+
+/// A free w x h grid of cells of 'res' metres with its border cells occupied.
+inline exsim::TruthMap walledRoom(int w, int h, double res) {
+  using exsim::CellState;
+  exsim::TruthMap t(exsim::GridGeometry{res, 0, 0, w, h}, CellState::Free);
+  for (int x = 0; x < w; ++x) t.at({x, 0}) = t.at({x, h - 1}) = CellState::Occupied;
+  for (int y = 0; y < h; ++y) t.at({0, y}) = t.at({w - 1, y}) = CellState::Occupied;
+  return t;
+}
+
+/// Occupies the cells [x0, x1] x [y0, y1] of 't'.
+inline void occupyBox(exsim::TruthMap& t, int x0, int y0, int x1, int y1) {
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) t.at({x, y}) = exsim::CellState::Occupied;
 }
 
 /// A free grid of 'geometry' with its border cells occupied and 'rects' occupied rectangles:
