@@ -40,7 +40,8 @@ void addReportCommands(CLI::App& app) {
     if (!a->no_figures) {
       figures = writeExperimentFigures(results, fig_dir.string(), {}, a->dir);
     } else if (fs::is_directory(fig_dir)) {
-      for (const auto& e : fs::directory_iterator(fig_dir)) {
+      // A variant's figures lie in figures/<variant>/.
+      for (const auto& e : fs::recursive_directory_iterator(fig_dir)) {
         const auto ext = e.path().extension();
         if (ext == ".png" || ext == ".svg")
           figures.push_back(fs::relative(e.path(), a->dir).string());

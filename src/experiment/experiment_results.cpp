@@ -40,9 +40,14 @@ Stats computeStats(std::vector<double> v) {
 std::vector<SummaryRow> summarize(const ExperimentSpec& spec,
                                   const std::vector<ExperimentRecord>& records) {
   std::vector<std::string> strategies = spec.strategies;
+  std::vector<std::string> variants;
+  for (const auto& v : spec.variants) variants.push_back(v.name);
   for (const auto& r : records) {
     if (std::find(strategies.begin(), strategies.end(), r.run.strategy) == strategies.end())
       strategies.push_back(r.run.strategy);
+    // Operator runs belong to no variant ("").
+    if (std::find(variants.begin(), variants.end(), r.run.variant) == variants.end())
+      variants.push_back(r.run.variant);
   }
   // Records grouped by map once: a collection of a thousand maps stays linear.
   std::map<std::string, std::vector<const ExperimentRecord*>> by_map;
@@ -51,26 +56,29 @@ std::vector<SummaryRow> summarize(const ExperimentSpec& spec,
   for (const auto& map : spec.maps) {
     const auto it = by_map.find(map);
     if (it == by_map.end()) continue;
-    for (const auto& strategy : strategies) {
-      std::vector<double> len, time, cov;
-      std::size_t complete = 0;
-      for (const ExperimentRecord* r : it->second) {
-        if (r->run.strategy != strategy) continue;
-        len.push_back(r->result.metrics.path_length_m);
-        time.push_back(r->result.metrics.exploration_time_s);
-        cov.push_back(r->result.metrics.coverage);
-        complete +=
-            r->result.status == RunStatus::Complete || r->result.status == RunStatus::Finished;
+    for (const auto& variant : variants) {
+      for (const auto& strategy : strategies) {
+        std::vector<double> len, time, cov;
+        std::size_t complete = 0;
+        for (const ExperimentRecord* r : it->second) {
+          if (r->run.strategy != strategy || r->run.variant != variant) continue;
+          len.push_back(r->result.metrics.path_length_m);
+          time.push_back(r->result.metrics.exploration_time_s);
+          cov.push_back(r->result.metrics.coverage);
+          complete +=
+              r->result.status == RunStatus::Complete || r->result.status == RunStatus::Finished;
+        }
+        if (len.empty()) continue;
+        SummaryRow row;
+        row.map = experimentMapName(map);
+        row.variant = variant;
+        row.strategy = strategy;
+        row.path_length_m = computeStats(len);
+        row.exploration_time_s = computeStats(time);
+        row.mean_coverage = computeStats(cov).mean;
+        row.complete = complete;
+        rows.push_back(row);
       }
-      if (len.empty()) continue;
-      SummaryRow row;
-      row.map = experimentMapName(map);
-      row.strategy = strategy;
-      row.path_length_m = computeStats(len);
-      row.exploration_time_s = computeStats(time);
-      row.mean_coverage = computeStats(cov).mean;
-      row.complete = complete;
-      rows.push_back(row);
     }
   }
   return rows;
@@ -87,8 +95,14 @@ std::string f6(double v) {
 }  // namespace
 
 std::string runsCsv(const std::vector<ExperimentRecord>& records) {
+  // A `variant` column only when the experiment names its variants: files without keep
+  // their columns.
+  const bool variants = std::any_of(records.begin(), records.end(), [](const ExperimentRecord& r) {
+    return !r.run.variant.empty();
+  });
   std::ostringstream os;
-  os << "map,strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
+  os << (variants ? "map,variant," : "map,")
+     << "strategy,start_index,seed,start_x,start_y,start_theta,status,path_length_m,"
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
         "goals_abandoned,return_path_m,return_time_s,max_wheel_speed_mps,beams,reachable_area_m2,"
@@ -97,9 +111,11 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
     const RunMetrics& m = r.metrics;
-    os << experimentMapName(rec.run.map) << ',' << rec.run.strategy << ',' << rec.run.start_index
-       << ',' << (r.has_seed ? std::to_string(r.seed) : std::string()) << ',' << f6(r.start.x)
-       << ',' << f6(r.start.y) << ',' << f6(r.start.theta) << ',' << runStatusName(r.status) << ','
+    os << experimentMapName(rec.run.map) << ',';
+    if (variants) os << rec.run.variant << ',';
+    os << rec.run.strategy << ',' << rec.run.start_index << ','
+       << (r.has_seed ? std::to_string(r.seed) : std::string()) << ',' << f6(r.start.x) << ','
+       << f6(r.start.y) << ',' << f6(r.start.theta) << ',' << runStatusName(r.status) << ','
        << f6(m.path_length_m) << ',' << f6(m.exploration_time_s) << ',' << f6(m.explored_area_m2)
        << ',' << f6(m.coverage) << ',' << f6(m.swept_coverage) << ',' << m.stops << ',' << m.replans
        << ',' << m.fallbacks << ',' << m.contacts << ',' << m.holds << ',' << f6(m.time_held_s)
@@ -122,31 +138,40 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
 }
 
 std::string summaryCsv(const std::vector<SummaryRow>& rows) {
+  const bool variants =
+      std::any_of(rows.begin(), rows.end(), [](const SummaryRow& r) { return !r.variant.empty(); });
   std::ostringstream os;
-  os << "map,strategy,n,complete,path_mean_m,path_std_m,path_median_m,path_min_m,path_max_m,"
+  os << (variants ? "map,variant," : "map,")
+     << "strategy,n,complete,path_mean_m,path_std_m,path_median_m,path_min_m,path_max_m,"
         "time_mean_s,time_std_s,time_median_s,time_min_s,time_max_s,coverage_mean\n";
   for (const auto& r : rows) {
     const Stats& p = r.path_length_m;
     const Stats& t = r.exploration_time_s;
-    os << r.map << ',' << r.strategy << ',' << p.n << ',' << r.complete << ',' << f6(p.mean) << ','
-       << f6(p.std) << ',' << f6(p.median) << ',' << f6(p.min) << ',' << f6(p.max) << ','
-       << f6(t.mean) << ',' << f6(t.std) << ',' << f6(t.median) << ',' << f6(t.min) << ','
-       << f6(t.max) << ',' << f6(r.mean_coverage) << '\n';
+    os << r.map << ',';
+    if (variants) os << r.variant << ',';
+    os << r.strategy << ',' << p.n << ',' << r.complete << ',' << f6(p.mean) << ',' << f6(p.std)
+       << ',' << f6(p.median) << ',' << f6(p.min) << ',' << f6(p.max) << ',' << f6(t.mean) << ','
+       << f6(t.std) << ',' << f6(t.median) << ',' << f6(t.min) << ',' << f6(t.max) << ','
+       << f6(r.mean_coverage) << '\n';
   }
   return os.str();
 }
 
 std::string summaryTable(const std::vector<SummaryRow>& rows) {
+  const bool variants =
+      std::any_of(rows.begin(), rows.end(), [](const SummaryRow& r) { return !r.variant.empty(); });
   std::ostringstream os;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-18s %-9s %4s %5s %20s %20s %9s\n", "map", "strategy", "n",
-                "done", "path length [m]", "time [s]", "coverage");
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%-18s %s%-9s %4s %5s %20s %20s %9s\n", "map",
+                variants ? "variant      " : "", "strategy", "n", "done", "path length [m]",
+                "time [s]", "coverage");
   os << buf;
   for (const auto& r : rows) {
-    char p[48], t[48];
+    char p[48], t[48], v[48] = "";
     std::snprintf(p, sizeof p, "%.1f ± %.1f", r.path_length_m.mean, r.path_length_m.std);
     std::snprintf(t, sizeof t, "%.1f ± %.1f", r.exploration_time_s.mean, r.exploration_time_s.std);
-    std::snprintf(buf, sizeof buf, "%-18s %-9s %4zu %5zu %20s %20s %9.3f\n", r.map.c_str(),
+    if (variants) std::snprintf(v, sizeof v, "%-12s ", r.variant.empty() ? "-" : r.variant.c_str());
+    std::snprintf(buf, sizeof buf, "%-18s %s%-9s %4zu %5zu %20s %20s %9.3f\n", r.map.c_str(), v,
                   r.strategy.c_str(), r.path_length_m.n, r.complete, p, t, r.mean_coverage);
     os << buf;
   }
@@ -359,6 +384,25 @@ MergeResult mergeShards(const std::string& out_dir, const std::vector<std::strin
     }
     linkOrCopyTree(from, rec.dir);
     result.records.push_back(std::move(rec));
+  }
+  // The reference tours (DIR/reference/*.json): a map x start split across shards was computed
+  // in each, deterministically, so any copy will do.
+  for (const auto& d : dirs) {
+    const fs::path ref_dir = fs::path(d) / "reference";
+    if (!fs::is_directory(ref_dir, ec)) continue;
+    fs::create_directories(fs::path(out_dir) / "reference", ec);
+    for (const auto& e : fs::directory_iterator(ref_dir, ec)) {
+      const std::string name = e.path().filename().string();
+      if (e.path().extension() != ".json" || name.find(".tmp") != std::string::npos) continue;
+      const fs::path target = fs::path(out_dir) / "reference" / name;
+      fs::remove(target, ec);
+      fs::create_hard_link(e.path(), target, ec);
+      if (ec) {
+        ec.clear();
+        fs::copy_file(e.path(), target, fs::copy_options::overwrite_existing, ec);
+        if (ec) throw InputError(target.string() + ": cannot copy: " + ec.message());
+      }
+    }
   }
   appendOperatorRuns(result.spec, result.records);
   std::ifstream in(spec_file, std::ios::binary);

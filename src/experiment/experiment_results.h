@@ -28,9 +28,9 @@ struct Stats {
 };
 Stats computeStats(std::vector<double> values);
 
-/// One row of summary.csv: a map x strategy cell.
+/// One row of summary.csv: a map x variant x strategy cell (variant "" without variants).
 struct SummaryRow {
-  std::string map, strategy;
+  std::string map, variant, strategy;
   Stats path_length_m, exploration_time_s;
   double mean_coverage = 0;
   std::size_t complete = 0;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "experiment/run_output.h"
 #include "experiment/single_run.h"
@@ -76,6 +77,7 @@ struct ReferenceSlot {
 std::string referenceJson(const ExperimentRun& run, const Pose2& start, const ReferenceTour& t) {
   nlohmann::ordered_json j;
   j["map"] = run.map;
+  if (!run.variant.empty()) j["variant"] = run.variant;
   j["start_index"] = run.start_index;
   j["seed"] = run.seed;
   j["start"] = {{"x", start.x}, {"y", start.y}, {"theta", start.theta}};
@@ -94,6 +96,29 @@ std::string referenceJson(const ExperimentRun& run, const Pose2& start, const Re
   j["tsp_solver"] = t.tsp_solver;
   j["target_block_m"] = t.target_block_m;
   return j.dump(2) + "\n";
+}
+
+// What decides a run's world (World::prepare of the map): the map settings and the cell size
+// map.resolution_m: auto picks for the robot. Variants that agree on it share one world.
+std::string worldKey(const SimConfig& config) {
+  std::string key = std::to_string(config.autoMaxCellM());
+  for (const auto& [k, v] : configEntries(config)) {
+    if (k.rfind("map.", 0) == 0) key += "\n" + k + "=" + v;
+  }
+  return key;
+}
+
+// What decides a reference tour: everything but the settings of the online runs alone (the
+// guard, the run limits, the strategies, path smoothing, the controller, the search).
+std::string referenceKey(const SimConfig& config) {
+  std::string key;
+  for (const auto& [k, v] : configEntries(config)) {
+    bool online_only = false;
+    for (const char* p : {"guard.", "sim.", "strategy.", "smoothing.", "controller.", "search."})
+      online_only = online_only || k.rfind(p, 0) == 0;
+    if (!online_only) key += k + "=" + v + "\n";
+  }
+  return key;
 }
 
 // A map's world, loaded by the first run that needs it and dropped after its last run.
@@ -162,15 +187,36 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
     if (!done) todo.push_back(k);
   }
 
-  // One reference tour per map x start, shared by its strategies' runs (deterministic: it
-  // depends on the map, the start and the config only).
-  std::map<std::pair<std::size_t, int>, std::unique_ptr<ReferenceSlot>> references;
+  // Variants that agree on what decides a world (a reference tour) share it: the first
+  // variant of each kind stands for the others.
+  const std::size_t variant_count = std::max<std::size_t>(1, spec.variants.size());
+  std::vector<std::size_t> world_of(variant_count), reference_of(variant_count);
+  for (std::size_t v = 0; v < variant_count; ++v) {
+    world_of[v] = reference_of[v] = v;
+    for (std::size_t u = 0; u < v; ++u) {
+      if (world_of[v] == v && worldKey(spec.variantConfig(u)) == worldKey(spec.variantConfig(v)))
+        world_of[v] = world_of[u];
+      if (reference_of[v] == v &&
+          referenceKey(spec.variantConfig(u)) == referenceKey(spec.variantConfig(v)))
+        reference_of[v] = reference_of[u];
+    }
+  }
+  // One reference tour per map x start x kind of variant, shared by its strategies' runs
+  // (deterministic: it depends on the map, the start and the config only).
+  using RefKey = std::tuple<std::size_t, int, std::size_t>;
+  auto refKey = [&](const ExperimentRun& r) {
+    return RefKey{r.map_index, r.start_index, reference_of[r.variant_index]};
+  };
+  std::map<RefKey, std::unique_ptr<ReferenceSlot>> references;
   for (const std::size_t k : todo) {
-    auto& ref = references[{records[k].run.map_index, records[k].run.start_index}];
+    auto& ref = references[refKey(records[k].run)];
     if (!ref) ref = std::make_unique<ReferenceSlot>();
   }
-  std::vector<WorldSlot> slots(spec.maps.size());
-  for (const std::size_t k : todo) ++slots[records[k].run.map_index].remaining;
+  auto slotIndex = [&](const ExperimentRun& r) {
+    return r.map_index * variant_count + world_of[r.variant_index];
+  };
+  std::vector<WorldSlot> slots(spec.maps.size() * variant_count);
+  for (const std::size_t k : todo) ++slots[slotIndex(records[k].run)].remaining;
   std::size_t alive = 0;
 
   std::mutex mutex;
@@ -180,19 +226,19 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
   BenchStats measured;
   // Runs are taken in canonical order (map by map), so the maps in flight are at most one per
   // worker: a map's world is alive from its first run's start to its last run's end.
-  auto acquire = [&](std::size_t map_index) {
-    WorldSlot& slot = slots[map_index];
+  auto acquire = [&](const ExperimentRun& run) {
+    WorldSlot& slot = slots[slotIndex(run)];
     std::lock_guard<std::mutex> lock(slot.mutex);
     if (!slot.world) {
-      slot.world = loadWorld(spec.maps[map_index], spec.config);
+      slot.world = loadWorld(spec.maps[run.map_index], spec.variantConfig(run.variant_index));
       std::lock_guard<std::mutex> count(mutex);
       ++measured.worlds_loaded;
       measured.peak_worlds = std::max(measured.peak_worlds, ++alive);
     }
     return slot.world;
   };
-  auto release = [&](std::size_t map_index) {
-    WorldSlot& slot = slots[map_index];
+  auto release = [&](const ExperimentRun& run) {
+    WorldSlot& slot = slots[slotIndex(run)];
     std::lock_guard<std::mutex> lock(slot.mutex);
     if (--slot.remaining == 0 && slot.world) {
       slot.world.reset();
@@ -206,39 +252,41 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
       if (k >= todo.size()) return;
       ExperimentRecord& rec = records[todo[k]];
       try {
-        std::shared_ptr<const World> world = acquire(rec.run.map_index);
-        const Pose2 start = startForSeed(*world, spec.config, rec.run.seed);
+        const SimConfig& config = spec.variantConfig(rec.run.variant_index);
+        std::shared_ptr<const World> world = acquire(rec.run);
+        const Pose2 start = startForSeed(*world, config, rec.run.seed);
         RecordOptions record;
         record.trajectory = true;
         record.trajectory_decimation = options.trajectory_decimation;
-        RunResult result = runExploration(world, spec.config, rec.run.strategy, start, record);
-        ReferenceSlot& ref = *references.at({rec.run.map_index, rec.run.start_index});
+        RunResult result = runExploration(world, config, rec.run.strategy, start, record);
+        ReferenceSlot& ref = *references.at(refKey(rec.run));
         std::call_once(ref.once, [&] {
           // At the scale at which the runs end (one cell per swept block), so that the ratios
           // compare like with like.
           ReferenceOptions ro;
-          ro.target_block_m = referenceBlockM(spec.config);
-          const ReferenceTour tour = computeReferenceTour(*world, spec.config, start, ro);
+          ro.target_block_m = referenceBlockM(config);
+          const ReferenceTour tour = computeReferenceTour(*world, config, start, ro);
           ref.summary = {tour.tour_length_m, tour.tour_time_s, tour.viewpoints.size(),
                          tour.cover_solver};
-          char name[32];
-          std::snprintf(name, sizeof name, "__%03d.json", rec.run.start_index);
-          writeFileAtomically(
-              (fs::path(out_dir) / "reference" / (experimentMapName(rec.run.map) + name)).string(),
-              referenceJson(rec.run, start, tour));
+          // Named after the first variant of its kind (the others share it).
+          ExperimentRun named = rec.run;
+          named.variant_index = reference_of[rec.run.variant_index];
+          named.variant = spec.namedVariants() ? spec.variants[named.variant_index].name : "";
+          writeFileAtomically((fs::path(out_dir) / "reference" / referenceFileName(named)).string(),
+                              referenceJson(named, start, tour));
         });
         result.reference = ref.summary;
         world.reset();
         result.seed = rec.run.seed;
         result.has_seed = true;
-        writeRunDirectory(rec.dir, result, spec.config);
+        writeRunDirectory(rec.dir, result, config);
         // On disk now: free them (clear() would keep their capacity, tens of kB a run), so that
         // memory stays flat over thousands of runs.
         decltype(result.trajectory)().swap(result.trajectory);
         decltype(result.timeline)().swap(result.timeline);
         decltype(result.events)().swap(result.events);
         rec.result = std::move(result);
-        release(rec.run.map_index);
+        release(rec.run);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();

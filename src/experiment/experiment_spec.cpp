@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -227,6 +228,206 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
+bool plainName(const std::string& s) {
+  if (s.empty() || s.size() > 40 || s.find("__") != std::string::npos) return false;
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  });
+}
+
+std::string scalarText(const YAML::Node& n, const std::string& path, const std::string& key) {
+  if (!n.IsScalar()) throw InputError(at(path, n) + ": " + key + ": expected a text");
+  return n.as<std::string>();
+}
+
+void checkKeys(const YAML::Node& item, const std::string& path, const std::string& what,
+               std::initializer_list<const char*> allowed) {
+  for (const auto& kv : item) {
+    const std::string key = kv.first.IsScalar() ? kv.first.as<std::string>() : std::string("?");
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) ==
+        allowed.end()) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw InputError(at(path, kv.first) + ": " + what + ": unknown key '" + key +
+                       "', expected one of " + list);
+    }
+  }
+}
+
+// `variants:` — a list of {name: NAME, set: [key=value, ...]}, each applied over 'base'.
+std::vector<ExperimentVariant> parseVariants(const YAML::Node& list, const std::string& path,
+                                             const SimConfig& base) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw InputError(at(path, list) +
+                     ": variants: expected a non-empty list of {name: NAME, set: [key=value]}");
+  }
+  std::vector<ExperimentVariant> out;
+  for (const auto& item : list) {
+    if (!item.IsMap())
+      throw InputError(at(path, item) + ": variants: expected {name: NAME, set: [key=value]}");
+    checkKeys(item, path, "variants", {"name", "set"});
+    if (!item["name"]) throw InputError(at(path, item) + ": variants: missing 'name'");
+    ExperimentVariant v;
+    v.name = scalarText(item["name"], path, "variants: name");
+    if (!plainName(v.name)) {
+      throw InputError(at(path, item["name"]) + ": variants: name '" + v.name +
+                       "': expected 1-40 letters, digits, '_', '-' or '.' (no '__'): it names "
+                       "run directories");
+    }
+    for (const auto& other : out) {
+      if (other.name == v.name)
+        throw InputError(at(path, item["name"]) + ": variants: two variants are named '" + v.name +
+                         "'");
+    }
+    v.config = base;
+    if (const YAML::Node set = item["set"]) {
+      if (!set.IsSequence())
+        throw InputError(at(path, set) + ": variants: set: expected a list of key=value");
+      for (const auto& kv_node : set) {
+        const std::string kv = scalarText(kv_node, path, "variants: set");
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos)
+          throw InputError(at(path, kv_node) + ": variants: set: expected key=value, got '" + kv +
+                           "'");
+        applySetting(v.config, kv.substr(0, eq), kv.substr(eq + 1), at(path, kv_node));
+        v.set.push_back(kv);
+      }
+    }
+    try {
+      v.config.validate();
+    } catch (const InputError& e) {
+      throw InputError(at(path, item) + ": variants: '" + v.name + "': " + e.what());
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<std::string> strategyGroup(const YAML::Node& n, const std::string& path,
+                                       const std::string& key,
+                                       const std::vector<std::string>& strategies) {
+  std::vector<std::string> group = stringList(n, path, key);
+  for (const auto& s : group) {
+    if (std::find(strategies.begin(), strategies.end(), s) == strategies.end()) {
+      std::string known;
+      for (const auto& k : strategies) known += (known.empty() ? "" : ", ") + k;
+      throw InputError(at(path, n) + ": " + key + ": '" + s +
+                       "' is not a strategy of this experiment (" + known + ")");
+    }
+  }
+  return group;
+}
+
+// `claims:` — claims of the user's own, tested after the paper's findings (claims.h).
+std::vector<Claim> parseClaims(const YAML::Node& list, const std::string& path,
+                               const std::vector<std::string>& strategies) {
+  if (!list.IsSequence()) throw InputError(at(path, list) + ": claims: expected a list of claims");
+  std::vector<Claim> known = paperClaims();
+  const std::size_t paper = known.size();
+  for (const auto& item : list) {
+    if (!item.IsMap())
+      throw InputError(at(path, item) + ": claims: expected {id, claim, test, metric, a, b}");
+    checkKeys(item, path, "claims",
+              {"id", "claim", "measure", "test", "metric", "other_metric", "a", "b", "a_label",
+               "b_label", "over", "of", "contrasts"});
+    Claim c;
+    for (const char* key : {"id", "claim", "test"}) {
+      if (!item[key]) throw InputError(at(path, item) + ": claims: missing '" + key + "'");
+    }
+    c.id = scalarText(item["id"], path, "claims: id");
+    if (!plainName(c.id))
+      throw InputError(at(path, item["id"]) + ": claims: id '" + c.id +
+                       "': expected letters, digits, '_', '-' or '.'");
+    for (std::size_t k = 0; k < known.size(); ++k) {
+      if (known[k].id == c.id)
+        throw InputError(at(path, item["id"]) + ": claims: id '" + c.id + "' is taken" +
+                         (k < paper ? " by a paper finding" : " by an earlier claim"));
+    }
+    c.text = scalarText(item["claim"], path, "claims: claim");
+    if (item["measure"]) c.measure = scalarText(item["measure"], path, "claims: measure");
+    const std::string test = scalarText(item["test"], path, "claims: test");
+    const auto t = parseClaimTest(test);
+    if (!t) {
+      throw InputError(at(path, item["test"]) + ": claims: test '" + test +
+                       "': expected greater, less, similar, excess_contrast or discordance");
+    }
+    c.test = *t;
+    auto metric = [&](const char* key) {
+      const std::string m = scalarText(item[key], path, std::string("claims: ") + key);
+      const auto& names = claimMetricNames();
+      if (std::find(names.begin(), names.end(), m) == names.end()) {
+        std::string list_text;
+        for (const auto& n : names) list_text += (list_text.empty() ? "" : ", ") + n;
+        throw InputError(at(path, item[key]) + ": claims: " + key + " '" + m +
+                         "': expected one of " + list_text);
+      }
+      return m;
+    };
+    if (item["metric"]) c.metric = metric("metric");
+    if (item["a_label"]) c.a_label = scalarText(item["a_label"], path, "claims: a_label");
+    if (item["b_label"]) c.b_label = scalarText(item["b_label"], path, "claims: b_label");
+    if (item["over"]) {
+      c.over = scalarText(item["over"], path, "claims: over");
+      if (c.over != "all" && c.over != "large")
+        throw InputError(at(path, item["over"]) + ": claims: over '" + c.over +
+                         "': expected all or large");
+    }
+    switch (c.test) {
+      case ClaimTest::Greater:
+      case ClaimTest::Less:
+      case ClaimTest::Similar:
+        for (const char* key : {"a", "b"}) {
+          if (!item[key])
+            throw InputError(at(path, item) + ": claims: '" + c.id + "': missing '" + key +
+                             "' (a list of strategies)");
+        }
+        c.a = strategyGroup(item["a"], path, "claims: a", strategies);
+        c.b = strategyGroup(item["b"], path, "claims: b", strategies);
+        break;
+      case ClaimTest::Discordance:
+        if (!item["other_metric"])
+          throw InputError(at(path, item) + ": claims: '" + c.id +
+                           "': discordance needs other_metric");
+        c.other_metric = metric("other_metric");
+        if (item["a"]) c.a = strategyGroup(item["a"], path, "claims: a", strategies);
+        break;
+      case ClaimTest::ExcessContrast: {
+        if (!item["of"] || !item["contrasts"])
+          throw InputError(at(path, item) + ": claims: '" + c.id +
+                           "': excess_contrast needs of (a claim id) and contrasts");
+        c.of = scalarText(item["of"], path, "claims: of");
+        const auto base =
+            std::find_if(known.begin(), known.end(), [&](const Claim& k) { return k.id == c.of; });
+        if (base == known.end() ||
+            (base->test != ClaimTest::Greater && base->test != ClaimTest::Less)) {
+          throw InputError(at(path, item["of"]) + ": claims: of '" + c.of +
+                           "': expected the id of an earlier greater or less claim");
+        }
+        c.metric = base->metric;
+        c.a = base->a;
+        c.b = base->b;
+        const YAML::Node cs = item["contrasts"];
+        if (!cs.IsSequence() || cs.size() == 0)
+          throw InputError(at(path, cs) +
+                           ": claims: contrasts: expected a list of {label, maps_a, maps_b}");
+        for (const auto& ci : cs) {
+          if (!ci.IsMap() || !ci["label"] || !ci["maps_a"] || !ci["maps_b"])
+            throw InputError(at(path, ci) +
+                             ": claims: contrasts: expected {label, maps_a, maps_b} (each a map "
+                             "name, a map kind, large or small)");
+          checkKeys(ci, path, "claims: contrasts", {"label", "maps_a", "maps_b"});
+          c.contrasts.push_back({scalarText(ci["label"], path, "claims: contrasts: label"),
+                                 scalarText(ci["maps_a"], path, "claims: contrasts: maps_a"),
+                                 scalarText(ci["maps_b"], path, "claims: contrasts: maps_b")});
+        }
+        break;
+      }
+    }
+    known.push_back(c);
+  }
+  return std::vector<Claim>(known.begin() + static_cast<long>(paper), known.end());
+}
+
 }  // namespace
 
 std::string experimentMapName(const std::string& map) {
@@ -297,7 +498,8 @@ ExperimentSpec loadExperiment(const std::string& path) {
   }
   // Every other top-level section is a config section (robot:, scanner:, sim:, ...); 'set' wins.
   loadConfigYaml(spec.config, ss.str(), path,
-                 {"maps", "starts", "seed", "strategies", "operator_runs", "set", "name"});
+                 {"maps", "starts", "seed", "strategies", "operator_runs", "set", "name",
+                  "variants", "claims"});
   if (root["set"]) {
     for (const auto& kv : stringList(root["set"], path, "set")) {
       const auto eq = kv.find('=');
@@ -307,6 +509,12 @@ ExperimentSpec loadExperiment(const std::string& path) {
     }
   }
   spec.config.validate();
+  if (root["variants"]) {
+    spec.variants = parseVariants(root["variants"], path, spec.config);
+  } else {
+    spec.variants = {ExperimentVariant{"", {}, spec.config}};
+  }
+  if (root["claims"]) spec.claims = parseClaims(root["claims"], path, spec.strategies);
   return spec;
 }
 
@@ -317,6 +525,13 @@ std::string experimentHash(const ExperimentSpec& spec) {
   for (const auto& s : spec.strategies) os << "strategy " << s << "\n";
   for (const auto& [k, v] : configEntries(spec.config)) os << "config " << k << "=" << v << "\n";
   for (const auto& d : spec.operator_runs) os << "operator_run " << fs::path(d).filename() << "\n";
+  // Without variants the hash is what it was before variants existed.
+  if (spec.namedVariants()) {
+    for (const auto& v : spec.variants) {
+      os << "variant " << v.name << "\n";
+      for (const auto& kv : v.set) os << "variant_set " << kv << "\n";
+    }
+  }
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(os.str())));
   return buf;
@@ -366,16 +581,22 @@ std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec) {
     const std::string name = experimentMapName(spec.maps[m]);
     for (int s = 0; s < spec.starts; ++s) {
       // Seeded by the map's name, not its path: the same starts wherever the file lies.
+      // The same start for every variant: the variants differ in the model, not the trial.
       const std::uint64_t seed = startSeed(spec.seed, name, s);
-      for (const auto& strategy : spec.strategies) {
-        ExperimentRun r;
-        r.index = runs.size();
-        r.map_index = m;
-        r.map = spec.maps[m];
-        r.strategy = strategy;
-        r.start_index = s;
-        r.seed = seed;
-        runs.push_back(r);
+      const std::size_t variants = std::max<std::size_t>(1, spec.variants.size());
+      for (std::size_t v = 0; v < variants; ++v) {
+        for (const auto& strategy : spec.strategies) {
+          ExperimentRun r;
+          r.index = runs.size();
+          r.map_index = m;
+          r.map = spec.maps[m];
+          r.strategy = strategy;
+          r.variant_index = v;
+          r.variant = v < spec.variants.size() ? spec.variants[v].name : std::string();
+          r.start_index = s;
+          r.seed = seed;
+          runs.push_back(r);
+        }
       }
     }
   }
@@ -385,7 +606,15 @@ std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec) {
 std::string runDirName(const ExperimentRun& r) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%03d", r.start_index);
-  return experimentMapName(r.map) + "__" + r.strategy + "__" + buf;
+  const std::string variant = r.variant.empty() ? std::string() : r.variant + "__";
+  return experimentMapName(r.map) + "__" + variant + r.strategy + "__" + buf;
+}
+
+std::string referenceFileName(const ExperimentRun& r) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%03d.json", r.start_index);
+  const std::string variant = r.variant.empty() ? std::string() : r.variant + "__";
+  return experimentMapName(r.map) + "__" + variant + buf;
 }
 
 double mapAreaEstimateM2(const std::string& map) {

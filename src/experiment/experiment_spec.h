@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/claims.h"
 #include "sim/sim_config.h"
 
 namespace exsim {
@@ -13,7 +14,18 @@ namespace exsim {
 // ({generate: office-cluttered, seeds: [1, 50]}); every entry is expanded here, before any
 // run, and every expanded map has a name (the file stem, or "KIND@SEED") that names its runs.
 
-/// An experiment file (YAML): maps x random starts x strategies (SPEC 9).
+/// One model of the robot within an experiment (issue 17): the experiment's config with the
+/// variant's settings applied. Every variant runs from the same starts, so that the variants
+/// compare like with like.
+struct ExperimentVariant {
+  /// [A-Za-z0-9_.-], unique; empty for the one variant of a file without `variants:`.
+  std::string name;
+  /// The "key=value" settings as written in the file, applied after the experiment's own.
+  std::vector<std::string> set;
+  SimConfig config;
+};
+
+/// An experiment file (YAML): maps x random starts x variants x strategies (SPEC 9).
 struct ExperimentSpec {
   /// The expanded maps, in order: bundled names, "KIND@SEED" names or map file paths.
   std::vector<std::string> maps;
@@ -23,12 +35,23 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   /// Strategy ids, in order.
   std::vector<std::string> strategies;
-  /// Robot, scanner, strategy and sim settings shared by every run.
+  /// Robot, scanner, strategy and sim settings shared by every run (before a variant's).
   SimConfig config;
+  /// The variants, in file order; one unnamed variant (config) when the file has none.
+  std::vector<ExperimentVariant> variants;
+  /// Claims of the file's `claims:`, tested by exsim report after the paper's findings.
+  std::vector<Claim> claims;
   /// Run directories of recorded operator runs to include (shown beside the strategies).
   std::vector<std::string> operator_runs;
   /// Where the file was read from (for messages and relative paths).
   std::string path;
+
+  /// True when the file declares `variants:` (runs, tables and figures then name them).
+  bool namedVariants() const { return !variants.empty() && !variants.front().name.empty(); }
+  /// The config of variant 'index' (the shared config when there are none).
+  const SimConfig& variantConfig(std::size_t index) const {
+    return index < variants.size() ? variants[index].config : config;
+  }
 };
 
 /// Reads and checks an experiment file and expands its map collections: unknown maps or
@@ -57,16 +80,24 @@ struct ExperimentRun {
   std::size_t map_index = 0;
   std::string map;
   std::string strategy;
+  /// The variant (ExperimentSpec::variants) and its name ("" without variants).
+  std::size_t variant_index = 0;
+  std::string variant;
   int start_index = 0;
   /// Seed the start was drawn from (shared by every strategy of this map and start index).
   std::uint64_t seed = 0;
 };
 
-/// The runs in canonical order: map, then start, then strategy.
+/// The runs in canonical order: map, then start, then variant, then strategy.
 std::vector<ExperimentRun> enumerateRuns(const ExperimentSpec& spec);
 
-/// The run's directory name under out_dir/runs/: "<map name>__<strategy>__<start, 3 digits>".
+/// The run's directory name under out_dir/runs/: "<map name>__<strategy>__<start, 3 digits>",
+/// with a named variant "<map name>__<variant>__<strategy>__<start>".
 std::string runDirName(const ExperimentRun& run);
+
+/// The file of the run's reference tour under out_dir/reference/ (exsim bench):
+/// "<map name>[__<variant>]__<start, 3 digits>.json".
+std::string referenceFileName(const ExperimentRun& run);
 
 /// The seed of start 'start_index' on the map named 'map' (splitmix64 of the base seed and
 /// both).

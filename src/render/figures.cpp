@@ -357,10 +357,12 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
   return fig;
 }
 
-std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
-                                                const std::string& out_dir,
-                                                const FigureOptions& options,
-                                                const std::string& relative_to) {
+namespace {
+
+// The figures of one model (one variant's view, or an experiment without variants).
+std::vector<std::string> writeModelFigures(const ExperimentResults& res, const std::string& out_dir,
+                                           const FigureOptions& options,
+                                           const std::string& relative_to) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir + ": cannot create the figure directory: " + ec.message());
@@ -388,6 +390,54 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
     for (const auto& x : r.result.timeline) has_swept = has_swept || x.swept_coverage != x.coverage;
   }
   if (has_swept) save(coverageFigure(res, options, CoverageMetric::Swept), "swept_coverage");
+  return written;
+}
+
+// The variants side by side: every (strategy, variant) pair as one bar group, "ssrg · safe".
+ExperimentResults variantComparison(const ExperimentResults& res) {
+  ExperimentResults out;
+  out.dir = res.dir;
+  out.spec = res.spec;
+  out.spec.strategies.clear();
+  for (const auto& s : res.spec.strategies) {
+    for (const auto& v : res.spec.variants) out.spec.strategies.push_back(s + " · " + v.name);
+  }
+  for (std::size_t i = 0; i < res.records.size(); ++i) {
+    if (res.records[i].run.start_index < 0) continue;  // the operator has no variant
+    out.records.push_back(res.records[i]);
+    out.records.back().run.strategy += " · " + res.records[i].run.variant;
+    out.shapes.push_back(i < res.shapes.size() ? res.shapes[i] : PathShape{});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
+                                                const std::string& out_dir,
+                                                const FigureOptions& options,
+                                                const std::string& relative_to) {
+  if (!res.spec.namedVariants()) return writeModelFigures(res, out_dir, options, relative_to);
+  std::vector<std::string> written;
+  for (std::size_t v = 0; v < res.spec.variants.size(); ++v) {
+    const auto files = writeModelFigures(variantResults(res, v),
+                                         (fs::path(out_dir) / res.spec.variants[v].name).string(),
+                                         options, relative_to);
+    written.insert(written.end(), files.begin(), files.end());
+  }
+  const ExperimentResults both = variantComparison(res);
+  for (const auto& [metric, stem] :
+       {std::pair{BarMetric::PathLength, "variants_path_length"},
+        std::pair{BarMetric::ExplorationTime, "variants_exploration_time"}}) {
+    for (const char* ext : {".png", ".svg"}) {
+      if ((std::string(ext) == ".png" && !options.png) ||
+          (std::string(ext) == ".svg" && !options.svg))
+        continue;
+      const fs::path p = fs::path(out_dir) / (std::string(stem) + ext);
+      barFigure(both, metric, options).save(p.string());
+      written.push_back(relative_to.empty() ? p.string() : fs::relative(p, relative_to).string());
+    }
+  }
   return written;
 }
 

@@ -287,17 +287,90 @@ TEST(Findings, VerdictsFollowTheKnownRelations) {
   EXPECT_NEAR(c2.rows[0].test.mean_rel_diff, 1.0 / 0.9 - 1.0, 1e-12);
   EXPECT_EQ(c2.overall, Verdict::Supported);
 
-  // Empty office: longer paths were quicker at every start (tau = -4/6), so shorter paths do
-  // not imply quicker exploration; cluttered: tau > 0 at all ten starts, so there they do.
+  // (d) counts same-start pairs of strategies where the shorter path took longer. Empty
+  // office: of the five pairs per start, ssrg-crs tie in length and srg-cr in both, and in the
+  // other four the shorter path was slower: 40 of 40. Cluttered: only ssrg-crs (ssrg shorter
+  // but slower) of five pairs, and of three at start 3 (srg timed out): 10 of 48.
   const Finding& d = find(fs, "d");
-  EXPECT_EQ(d.rows[0].test.fails, 10u);
-  EXPECT_NEAR(d.rows[0].test.mean_a, -4.0 / 6.0, 1e-12);
+  EXPECT_EQ(d.test, ClaimTest::Discordance);
+  EXPECT_EQ(d.rows[0].trials, 40u);
+  EXPECT_EQ(d.rows[0].counterexamples, 40u);
   EXPECT_EQ(d.rows[0].test.verdict, Verdict::Supported);
-  EXPECT_EQ(d.rows[1].test.holds, 10u);
-  // Nine starts with all four (tau = 3/6) and start 3 with three strategies (tau = 1/3).
-  EXPECT_NEAR(d.rows[1].test.mean_a, (9 * 0.5 + 1.0 / 3.0) / 10.0, 1e-12);
-  EXPECT_EQ(d.rows[1].test.verdict, Verdict::NotSupported);
-  EXPECT_EQ(d.overall, Verdict::Mixed);
+  EXPECT_EQ(d.rows[1].trials, 48u);
+  EXPECT_EQ(d.rows[1].counterexamples, 10u);
+  EXPECT_EQ(d.rows[1].test.pairs, 10u);  // starts used
+  // Wilson 95 % for 10 / 48: [0.1173, 0.3426], above 5 %: supported there too.
+  EXPECT_NEAR(d.rows[1].share.lo, 0.1173, 5e-4);
+  EXPECT_NEAR(d.rows[1].share.hi, 0.3426, 5e-4);
+  EXPECT_EQ(d.rows[1].test.verdict, Verdict::Supported);
+  EXPECT_EQ(d.trials, 88u);
+  EXPECT_EQ(d.counterexamples, 50u);
+  EXPECT_EQ(d.overall, Verdict::Supported);
+
+  // Every paired test has its bootstrap interval around a constant difference: the empty
+  // office's non-stopping paths are 0.5 L longer, L = 10..19, so the interval lies within
+  // [5, 9.5] and holds the mean 7.25; d_z is large and positive.
+  const PairedTest& t = a1.rows[0].test;
+  EXPECT_NEAR(t.mean_diff, 7.25, 1e-12);
+  EXPECT_GE(t.diff_lo, 5.0);
+  EXPECT_LE(t.diff_hi, 9.5);
+  EXPECT_LE(t.diff_lo, 7.25);
+  EXPECT_GE(t.diff_hi, 7.25);
+  EXPECT_GT(t.effect_size, 2.0);
+  // Holm over the family keeps p = 1/1024 significant; every holding pair: few starts needed.
+  EXPECT_GE(t.p_holm, t.p_value);
+  EXPECT_LE(t.p_holm, 0.05);
+  EXPECT_GT(t.starts_needed, 0);
+  EXPECT_LE(t.starts_needed, 10);
+}
+
+// With five starts a sign test holding everywhere has p = 1/32 < 0.05, but not after Holm's
+// correction over the ten per-map tests of the paper's findings: mixed, and more starts needed.
+TEST(Findings, HolmsCorrectionTurnsSmallSamplesMixed) {
+  ExperimentResults res = syntheticResults();
+  res.spec.starts = 5;
+  std::vector<ExperimentRecord> records;
+  std::vector<PathShape> shapes;
+  for (std::size_t i = 0; i < res.records.size(); ++i) {
+    if (res.records[i].run.start_index < 5) {
+      records.push_back(res.records[i]);
+      shapes.push_back(res.shapes[i]);
+    }
+  }
+  res.records = records;
+  res.shapes = shapes;
+  const auto fs = analyzeFindings(res);
+  const PairedTest& t = find(fs, "a1").rows[0].test;
+  EXPECT_DOUBLE_EQ(t.p_value, 1.0 / 32);
+  EXPECT_GT(t.p_holm, 0.05);
+  EXPECT_EQ(t.verdict, Verdict::Mixed);
+  EXPECT_EQ(find(fs, "a1").overall, Verdict::Mixed);
+  EXPECT_GT(find(fs, "a1").starts_needed, 5);
+}
+
+// A claim of the experiment file is tested like the paper's: "crs explores in less time than
+// ssrg" holds at every start on both maps (0.9 T against T).
+TEST(Findings, ClaimsOfTheExperimentFileAreTested) {
+  ExperimentResults res = syntheticResults();
+  Claim c;
+  c.id = "quick";
+  c.text = "crs finishes sooner than ssrg.";
+  c.test = ClaimTest::Less;
+  c.metric = "exploration_time_s";
+  c.a = {"crs"};
+  c.b = {"ssrg"};
+  res.spec.claims.push_back(c);
+  const auto fs = analyzeFindings(res);
+  ASSERT_EQ(fs.size(), 8u);
+  const Finding& f = find(fs, "quick");
+  EXPECT_FALSE(f.from_paper);
+  EXPECT_EQ(f.rows[0].test.holds, 10u);
+  EXPECT_EQ(f.rows[1].test.holds, 10u);
+  EXPECT_EQ(f.overall, Verdict::Supported);
+  // "a < b" is tested as "b > a": the relative difference is ssrg's excess over crs.
+  EXPECT_NEAR(f.rows[0].test.mean_rel_diff, 1.0 / 0.9 - 1.0, 1e-12);
+  EXPECT_NE(reportMarkdown(res, {}).find("### (quick) crs finishes sooner than ssrg."),
+            std::string::npos);
 }
 
 TEST(Findings, ReportStatesCountsAndVerdicts) {
