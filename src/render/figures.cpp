@@ -393,22 +393,49 @@ std::vector<std::string> writeModelFigures(const ExperimentResults& res, const s
   return written;
 }
 
-// The variants side by side: every (strategy, variant) pair as one bar group, "ssrg · safe".
-ExperimentResults variantComparison(const ExperimentResults& res) {
-  ExperimentResults out;
-  out.dir = res.dir;
-  out.spec = res.spec;
-  out.spec.strategies.clear();
-  for (const auto& s : res.spec.strategies) {
-    for (const auto& v : res.spec.variants) out.spec.strategies.push_back(s + " · " + v.name);
+// The variants side by side: per map, the strategies as groups and one bar per variant (mean
+// ± standard deviation over the starts).
+Figure variantBarFigure(const ExperimentResults& res, BarMetric metric,
+                        const FigureOptions& options) {
+  const std::size_t n = res.spec.maps.size();
+  const auto [rows, cols] = gridFor(n);
+  Figure fig(cols * options.subplot_width_px,
+             static_cast<int>(rows * options.subplot_height_px + kTitleBandPx));
+  fig.setFontSize(kFontPx);
+  const bool len = metric == BarMetric::PathLength;
+  const std::string what = len ? "Path length" : "Exploration time";
+  fig.setTitle(fittingTitle({what + " per strategy and variant: mean ± standard deviation",
+                             what + " per variant: mean ± std", what},
+                            fig.width()));
+  for (std::size_t m = 0; m < n; ++m) {
+    Axes& ax = fig.subplot(rows, cols, static_cast<int>(m));
+    std::vector<BarSeries> series;
+    double top = 0.0;
+    for (std::size_t v = 0; v < res.spec.variants.size(); ++v) {
+      BarSeries bs;
+      bs.label = res.spec.variants[v].name;
+      for (const auto& s : res.spec.strategies) {
+        std::vector<double> x;
+        for (const auto& r : res.records) {
+          if (r.run.map_index != m || r.run.strategy != s || r.run.start_index < 0 ||
+              r.run.variant_index != v)
+            continue;
+          x.push_back(len ? r.result.metrics.path_length_m : r.result.metrics.exploration_time_s);
+        }
+        const Stats st = computeStats(x);
+        bs.values.push_back(st.mean);
+        bs.errors.push_back(st.std);
+        top = std::max(top, st.mean + st.std);
+      }
+      series.push_back(std::move(bs));
+    }
+    groupedBars(ax, res.spec.strategies, series);
+    ax.setYLimits(0.0, top > 0.0 ? 1.4 * top : 1.0);  // room for the legend
+    ax.setLegend(LegendPosition::Best);
+    ax.setTitle(mapStem(res.spec.maps[m]));
+    ax.setYLabel(len ? "path length [m]" : "exploration time [s]");
   }
-  for (std::size_t i = 0; i < res.records.size(); ++i) {
-    if (res.records[i].run.start_index < 0) continue;  // the operator has no variant
-    out.records.push_back(res.records[i]);
-    out.records.back().run.strategy += " · " + res.records[i].run.variant;
-    out.shapes.push_back(i < res.shapes.size() ? res.shapes[i] : PathShape{});
-  }
-  return out;
+  return fig;
 }
 
 }  // namespace
@@ -425,7 +452,6 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
                                          options, relative_to);
     written.insert(written.end(), files.begin(), files.end());
   }
-  const ExperimentResults both = variantComparison(res);
   for (const auto& [metric, stem] :
        {std::pair{BarMetric::PathLength, "variants_path_length"},
         std::pair{BarMetric::ExplorationTime, "variants_exploration_time"}}) {
@@ -434,7 +460,7 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
           (std::string(ext) == ".svg" && !options.svg))
         continue;
       const fs::path p = fs::path(out_dir) / (std::string(stem) + ext);
-      barFigure(both, metric, options).save(p.string());
+      variantBarFigure(res, metric, options).save(p.string());
       written.push_back(relative_to.empty() ? p.string() : fs::relative(p, relative_to).string());
     }
   }
