@@ -106,7 +106,9 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
         "exploration_time_s,explored_area_m2,coverage,swept_coverage,stops,replans,fallbacks,"
         "contacts,holds,time_held_s,time_stopped_s,time_driving_s,time_turning_s,"
         "goals_abandoned,return_path_m,return_time_s,max_wheel_speed_mps,beams,reachable_area_m2,"
-        "coverage_reachable,t50_s,t90_s,t99_s,path_50_m,path_90_m,path_99_m,tour_length_m,"
+        "coverage_reachable,t50_s,t90_s,t99_s,path_50_m,path_90_m,path_99_m,"
+        "swept_coverage_reachable,swept_t50_s,swept_t90_s,swept_t99_s,swept_path_50_m,"
+        "swept_path_90_m,swept_path_99_m,tour_length_m,"
         "tour_time_s,competitive_ratio_path,competitive_ratio_time,planning_wall_s,wall_s\n";
   for (const auto& rec : records) {
     const RunResult& r = rec.result;
@@ -126,6 +128,9 @@ std::string runsCsv(const std::vector<ExperimentRecord>& records) {
     // A level never reached is an empty cell (null in run.json).
     for (const auto& t : m.t_coverage_s) os << ',' << (t ? f6(*t) : std::string());
     for (const auto& p : m.path_coverage_m) os << ',' << (p ? f6(*p) : std::string());
+    os << ',' << f6(m.swept_coverage_reachable);
+    for (const auto& t : m.swept_t_coverage_s) os << ',' << (t ? f6(*t) : std::string());
+    for (const auto& p : m.swept_path_coverage_m) os << ',' << (p ? f6(*p) : std::string());
     // The reference tour (exsim bench) and the competitive ratios; empty without one.
     const auto cell = [&](const std::optional<double>& v) { return v ? f6(*v) : std::string(); };
     os << ','

@@ -140,7 +140,10 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
         "`coverage_reachable` is the known free share of the *reachable observable area*: the "
         "free cells the scanner could see (line of sight within range) from some pose the robot "
         "can reach (docs/reference_tour.md). T90 is the time it first reached 90 % (runs that "
-        "never did are left out and counted). The competitive ratio is the run's path length "
+        "never did are left out and counted); *swept* is the same at the robot's scale (the "
+        "reachable observable cells in blocks some beam has seen: at 1 cm the slivers between "
+        "1° beams keep the cell count of a complete run near 90 %, so T90 by cells is often "
+        "never reached, T90 swept is). The competitive ratio is the run's path length "
         "(time) over that of the offline reference tour from the same start, which knows the "
         "map: a near-optimal tour, so an **upper bound** of the optimum and the ratios are "
         "**estimates from below** (theory: a 26.5-competitive strategy for simple polygons, "
@@ -168,13 +171,14 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
   }
   for (const auto& n : notes) os << "\n- " << n;
   if (!notes.empty()) os << "\n";
-  os << "\n| map | strategy | n | reachable area [m²] | coverage reachable | T90 [s] (reached) | "
-        "tour [m] | tour [s] | CR path (median) | CR time (median) |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  os << "\n| map | strategy | n | reachable area [m²] | coverage reachable | swept | T90 [s] "
+        "(reached) | T90 swept [s] (reached) | tour [m] | tour [s] | CR path (median) | CR time "
+        "(median) |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   bool any_ratio = false;
   for (std::size_t m = 0; m < map_names.size(); ++m) {
     for (const auto& s : strategies) {
-      std::vector<double> reach, cov, t90, tour_m, tour_s, crp, crt;
+      std::vector<double> reach, cov, swept, t90, st90, tour_m, tour_s, crp, crt;
       std::size_t n = 0;
       for (const auto& r : res.records) {
         if (r.run.map_index != m || r.run.strategy != s) continue;
@@ -182,7 +186,9 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
         const RunMetrics& x = r.result.metrics;
         reach.push_back(x.reachable_area_m2);
         cov.push_back(x.coverage_reachable);
+        swept.push_back(x.swept_coverage_reachable);
         if (x.t_coverage_s[1]) t90.push_back(*x.t_coverage_s[1]);
+        if (x.swept_t_coverage_s[1]) st90.push_back(*x.swept_t_coverage_s[1]);
         if (r.result.reference) {
           tour_m.push_back(r.result.reference->tour_length_m);
           tour_s.push_back(r.result.reference->tour_time_s);
@@ -197,9 +203,11 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
       };
       os << "| " << map_names[m] << " | " << s << " | " << n << " | " << med(reach, "%.1f") << " | "
          << (cov.empty() ? std::string("–") : fmt("%.1f%%", 100 * median(cov))) << " | "
+         << (swept.empty() ? std::string("–") : fmt("%.1f%%", 100 * median(swept))) << " | "
          << (t90.empty() ? std::string("–") : fmt("%.0f", median(t90))) << fmt(" (%zu)", t90.size())
-         << " | " << med(tour_m, "%.1f") << " | " << med(tour_s, "%.0f") << " | "
-         << med(crp, "%.2f") << " | " << med(crt, "%.2f") << " |\n";
+         << " | " << (st90.empty() ? std::string("–") : fmt("%.0f", median(st90)))
+         << fmt(" (%zu)", st90.size()) << " | " << med(tour_m, "%.1f") << " | "
+         << med(tour_s, "%.0f") << " | " << med(crp, "%.2f") << " | " << med(crt, "%.2f") << " |\n";
     }
   }
   if (!any_ratio)
@@ -297,7 +305,7 @@ std::string modelSections(const ExperimentResults& res,
   }
 
   os << "\n"
-     << h << " The findings, tested\n\n"
+     << h << " The paper's findings, tested\n\n"
      << "Every comparison is **paired by start**: the same map, the same random start (index "
         "and pose), different strategies. Only starts where every run needed for the pair "
         "ended `complete` are paired; the others are counted as left out (a timed-out run's "

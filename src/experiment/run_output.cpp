@@ -72,6 +72,11 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
     j[std::string("t") + kCoverageLevelNames[k] + "_s"] = opt(m.t_coverage_s[k]);
   for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
     j[std::string("path_") + kCoverageLevelNames[k] + "_m"] = opt(m.path_coverage_m[k]);
+  j["swept_coverage_reachable"] = m.swept_coverage_reachable;
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("swept_t") + kCoverageLevelNames[k] + "_s"] = opt(m.swept_t_coverage_s[k]);
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k)
+    j[std::string("swept_path_") + kCoverageLevelNames[k] + "_m"] = opt(m.swept_path_coverage_m[k]);
   j["stops"] = m.stops;
   j["replans"] = m.replans;
   nlohmann::ordered_json reasons;
@@ -299,6 +304,7 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     m.swept_coverage = j.value("swept_coverage", m.coverage);
     m.reachable_area_m2 = j.value("reachable_area_m2", 0.0);
     m.coverage_reachable = j.value("coverage_reachable", 0.0);
+    m.swept_coverage_reachable = j.value("swept_coverage_reachable", 0.0);
     auto opt = [&](const std::string& key) -> std::optional<double> {
       if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
       return j.at(key).get<double>();
@@ -306,6 +312,8 @@ RunResult readRunResult(const std::string& run_dir, bool with_series) {
     for (std::size_t k = 0; k < kCoverageLevels.size(); ++k) {
       m.t_coverage_s[k] = opt(std::string("t") + kCoverageLevelNames[k] + "_s");
       m.path_coverage_m[k] = opt(std::string("path_") + kCoverageLevelNames[k] + "_m");
+      m.swept_t_coverage_s[k] = opt(std::string("swept_t") + kCoverageLevelNames[k] + "_s");
+      m.swept_path_coverage_m[k] = opt(std::string("swept_path_") + kCoverageLevelNames[k] + "_m");
     }
     m.stops = wholeNumber<int>(path, j.at("stops"), "stops");
     m.replans = wholeNumber<int>(path, j.at("replans"), "replans");

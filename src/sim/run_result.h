@@ -54,6 +54,14 @@ struct RunMetrics {
   /// kCoverageLevels; empty if it never did. [Units: s, m]
   std::array<std::optional<double>, 3> t_coverage_s{};
   std::array<std::optional<double>, 3> path_coverage_m{};
+  /// The reachable observable cells lying in a swept block (see swept_coverage) over all of
+  /// them: coverage_reachable at the robot's scale. At 1 cm with 1 degree beams a complete run
+  /// ends near 0.9 cell by cell (the slivers between beams stay unknown) but near 1 here.
+  double swept_coverage_reachable = 0.0;
+  /// Simulated time and path length when swept_coverage_reachable first reached each of
+  /// kCoverageLevels (swept_t50_s ...); empty if it never did. [Units: s, m]
+  std::array<std::optional<double>, 3> swept_t_coverage_s{};
+  std::array<std::optional<double>, 3> swept_path_coverage_m{};
   /// Stop-and-scan halts at goals (the initial scan is not counted).
   int stops = 0;
   /// Plans made, in total and per reason (index: ReplanReason).

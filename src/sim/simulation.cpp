@@ -178,12 +178,14 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
     const auto nb = static_cast<std::size_t>(knowledge_.blocksX()) *
                     static_cast<std::size_t>(knowledge_.blocksY());
     component_free_in_block_.assign(nb, 0);
+    observable_in_block_.assign(nb, 0);
     for (int y = 0; y < g.height; ++y) {
       for (int x = 0; x < g.width; ++x) {
         const std::size_t b =
             static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
             static_cast<std::size_t>(x / side);
         component_free_in_block_[b] += in_start_component_[g.index({x, y})];
+        observable_in_block_[b] += in_observable_[g.index({x, y})];
       }
     }
   }
@@ -235,6 +237,7 @@ void Simulation::end(RunStatus status) {
   metrics_.coverage = coverage();
   metrics_.swept_coverage = sweptCoverage();
   metrics_.coverage_reachable = coverageReachable();
+  metrics_.swept_coverage_reachable = sweptCoverageReachable();
   metrics_.explored_area_m2 = static_cast<double>(knowledge_.freeCount()) *
                               std::pow(world_->truth.geometry().resolution, 2);
   metrics_.fallbacks = follower_.stats().fallbacks;
@@ -313,9 +316,19 @@ double Simulation::sweptCoverage() const {
   if (component_free_in_block_.empty() || start_component_size_ == 0) return coverage();
   // A block is swept from its first known cell on: add the blocks swept since last time.
   const std::vector<std::uint32_t>& log = knowledge_.sweptBlocks();
-  for (; swept_blocks_seen_ < log.size(); ++swept_blocks_seen_)
+  for (; swept_blocks_seen_ < log.size(); ++swept_blocks_seen_) {
     swept_free_cells_ += component_free_in_block_[log[swept_blocks_seen_]];
+    swept_observable_cells_ += observable_in_block_[log[swept_blocks_seen_]];
+  }
   return static_cast<double>(swept_free_cells_) / static_cast<double>(start_component_size_);
+}
+
+double Simulation::sweptCoverageReachable() const {
+  if (observable_in_block_.empty()) return coverageReachable();
+  sweptCoverage();  // brings the swept counts up to date
+  return observable_size_ == 0
+             ? 0.0
+             : static_cast<double>(swept_observable_cells_) / static_cast<double>(observable_size_);
 }
 
 double Simulation::coverageReachable() const {
@@ -332,6 +345,22 @@ void Simulation::updateCoverageLevels() {
     metrics_.t_coverage_s[next_level_] = time_s_;
     metrics_.path_coverage_m[next_level_] = metrics_.path_length_m;
     ++next_level_;
+  }
+  if (next_swept_level_ >= kCoverageLevels.size() || observable_size_ == 0) return;
+  if (observable_in_block_.empty()) {
+    // No blocks (a map too small for one): the swept levels are the cell levels.
+    metrics_.swept_t_coverage_s = metrics_.t_coverage_s;
+    metrics_.swept_path_coverage_m = metrics_.path_coverage_m;
+    next_swept_level_ = next_level_;
+    return;
+  }
+  sweptCoverage();
+  while (next_swept_level_ < kCoverageLevels.size() &&
+         static_cast<double>(swept_observable_cells_) >=
+             kCoverageLevels[next_swept_level_] * static_cast<double>(observable_size_)) {
+    metrics_.swept_t_coverage_s[next_swept_level_] = time_s_;
+    metrics_.swept_path_coverage_m[next_swept_level_] = metrics_.path_length_m;
+    ++next_swept_level_;
   }
 }
 

@@ -60,6 +60,8 @@ class Simulation {
   /// Known free share of the reachable observable area now (metrics().reachable_area_m2 is
   /// its area), kept up to date with every beam.
   double coverageReachable() const;
+  /// coverage_reachable at the robot's scale (RunMetrics::swept_coverage_reachable).
+  double sweptCoverageReachable() const;
   /// The path being followed (empty when none).
   const ReferencePath& path() const { return path_; }
   /// The grid path of the last plan.
@@ -135,7 +137,8 @@ class Simulation {
   void end(RunStatus status);
   // Manual runs end by themselves once no valid frontier is reachable for a while.
   void checkManualFrontiersLeft();
-  // Records the first time coverage_reachable passes each of kCoverageLevels.
+  // Records the first time coverage_reachable (and its swept form) passes each of
+  // kCoverageLevels.
   void updateCoverageLevels();
   // Why the run is stuck, in one line, from what holds it now (see stuck_reason).
   std::string diagnoseStuck();
@@ -143,6 +146,7 @@ class Simulation {
   // Running total of sweptCoverage(): blocks of KnowledgeMap::sweptBlocks() counted so far.
   mutable std::size_t swept_blocks_seen_ = 0;
   mutable std::size_t swept_free_cells_ = 0;
+  mutable std::size_t swept_observable_cells_ = 0;
 
   std::shared_ptr<const World> world_;
   SimConfig config_;
@@ -242,9 +246,10 @@ class Simulation {
   std::vector<std::uint8_t> in_observable_;
   std::size_t observable_size_ = 0;
   std::size_t known_free_observable_ = 0;
-  std::size_t next_level_ = 0;
-  // Per knowledge-map block: free cells of the start component.
+  std::size_t next_level_ = 0, next_swept_level_ = 0;
+  // Per knowledge-map block: free cells of the start component, reachable observable cells.
   std::vector<std::uint32_t> component_free_in_block_;
+  std::vector<std::uint32_t> observable_in_block_;
 
   // Goal selection (SPEC 7): the distance field shared by a decision's queries, the run's
   // random generator, the cells that may be goals.

@@ -183,5 +183,30 @@ TEST(Reachable, CoverageLevelsAreMonotoneAndNullWhenNeverReached) {
   }
 }
 
+// At the robot's scale: a block counts from its first known cell on, so the swept reachable
+// coverage is never below the cell coverage, meets each level no later, and a complete run at
+// 2 cm meets T99 swept even where the cells between 1 degree beams keep the cell count lower.
+TEST(Reachable, SweptCoverageLevelsComeNoLaterAndACompleteRunMeetsThemAll) {
+  auto world = World::prepare("rooms", "test", twoRooms(400, 400, 300, 150, 0.02));
+  SimConfig config;
+  const RunResult r = runExploration(world, config, "cr", {2.0, 1.5, 0.0});
+  ASSERT_EQ(r.status, RunStatus::Complete);
+  const RunMetrics& m = r.metrics;
+  EXPECT_GE(m.swept_coverage_reachable, m.coverage_reachable - 1e-12);
+  EXPECT_GT(m.swept_coverage_reachable, 0.99);
+  EXPECT_LE(m.swept_coverage_reachable, 1.0);
+  double last = 0.0;
+  for (std::size_t k = 0; k < kCoverageLevels.size(); ++k) {
+    ASSERT_TRUE(m.swept_t_coverage_s[k].has_value()) << k;
+    ASSERT_TRUE(m.swept_path_coverage_m[k].has_value()) << k;
+    EXPECT_GE(*m.swept_t_coverage_s[k], last);
+    last = *m.swept_t_coverage_s[k];
+    EXPECT_LE(last, m.exploration_time_s + 1e-9);
+    if (m.t_coverage_s[k]) {
+      EXPECT_LE(*m.swept_t_coverage_s[k], *m.t_coverage_s[k] + 1e-9) << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace exsim
