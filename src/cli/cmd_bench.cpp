@@ -63,6 +63,7 @@ void addBenchCommands(CLI::App& app) {
     int jobs = 0;
     bool resume = false;
     bool no_figures = false;
+    bool no_reference = false;
     std::string shard;
   };
   auto a = std::make_shared<Args>();
@@ -76,6 +77,8 @@ void addBenchCommands(CLI::App& app) {
   bench->add_flag("--resume", a->resume,
                   "Skip runs already finished in --out (after an interrupted bench)");
   bench->add_flag("--no-figures", a->no_figures, "Do not draw DIR/figures/ after the runs");
+  bench->add_flag("--no-reference", a->no_reference,
+                  "Do not compute the reference tours (no competitive ratios; faster)");
   bench->add_option("--shard", a->shard,
                     "Run only shard I of N (I/N, 0 <= I < N; a slice balanced by map area) and "
                     "write DIR/shard.json; exsim merge joins the shards (figures are drawn then)");
@@ -97,6 +100,7 @@ void addBenchCommands(CLI::App& app) {
     BenchOptions options;
     options.jobs = a->jobs;
     options.resume = a->resume;
+    options.reference = !a->no_reference;
     options.shard = shard;
     const bool tty = isatty(STDERR_FILENO) != 0;
     const auto t0 = std::chrono::steady_clock::now();

@@ -260,22 +260,24 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
         record.trajectory_decimation = options.trajectory_decimation;
         RunResult result = runExploration(world, config, rec.run.strategy, start, record);
         ReferenceSlot& ref = *references.at(refKey(rec.run));
-        std::call_once(ref.once, [&] {
-          // At the scale at which the runs end (one cell per swept block), so that the ratios
-          // compare like with like.
-          ReferenceOptions ro;
-          ro.target_block_m = referenceBlockM(config);
-          const ReferenceTour tour = computeReferenceTour(*world, config, start, ro);
-          ref.summary = {tour.tour_length_m, tour.tour_time_s, tour.viewpoints.size(),
-                         tour.cover_solver};
-          // Named after the first variant of its kind (the others share it).
-          ExperimentRun named = rec.run;
-          named.variant_index = reference_of[rec.run.variant_index];
-          named.variant = spec.namedVariants() ? spec.variants[named.variant_index].name : "";
-          writeFileAtomically((fs::path(out_dir) / "reference" / referenceFileName(named)).string(),
-                              referenceJson(named, start, tour));
-        });
-        result.reference = ref.summary;
+        if (options.reference)
+          std::call_once(ref.once, [&] {
+            // At the scale at which the runs end (one cell per swept block), so that the ratios
+            // compare like with like.
+            ReferenceOptions ro;
+            ro.target_block_m = referenceBlockM(config);
+            const ReferenceTour tour = computeReferenceTour(*world, config, start, ro);
+            ref.summary = {tour.tour_length_m, tour.tour_time_s, tour.viewpoints.size(),
+                           tour.cover_solver};
+            // Named after the first variant of its kind (the others share it).
+            ExperimentRun named = rec.run;
+            named.variant_index = reference_of[rec.run.variant_index];
+            named.variant = spec.namedVariants() ? spec.variants[named.variant_index].name : "";
+            writeFileAtomically(
+                (fs::path(out_dir) / "reference" / referenceFileName(named)).string(),
+                referenceJson(named, start, tour));
+          });
+        if (options.reference) result.reference = ref.summary;
         world.reset();
         result.seed = rec.run.seed;
         result.has_seed = true;

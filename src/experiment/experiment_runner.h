@@ -40,6 +40,8 @@ struct BenchOptions {
   bool resume = false;
   /// Keep every Nth trajectory sample in the run directories. [Limit: >= 1]
   int trajectory_decimation = 9;
+  /// Compute the reference tour of each map x start (and the competitive ratios).
+  bool reference = true;
   /// Run only this shard's runs, and write out_dir/shard.json before the first.
   std::optional<ShardSpec> shard;
   /// Called after each run finishes (from worker threads, serialised): done, total.

@@ -241,6 +241,33 @@ TEST_F(BenchCli, KilledBenchResumesToTheSameResults) {
   }
 }
 
+// --no-reference skips the tours: the same runs, no DIR/reference/, empty ratio columns.
+TEST_F(BenchCli, NoReferenceLeavesTheRatiosEmpty) {
+  const CliRun r = exsim(dir_, "bench '" + dir_.file("exp.yaml") + "' --jobs 2 --out '" +
+                                   dir_.file("noref") + "' --no-figures --no-reference");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_.file("noref/reference")));
+  std::stringstream csv(slurp(dir_.file("noref/runs.csv")));
+  std::string head, row;
+  std::getline(csv, head);
+  std::vector<std::string> header;
+  std::stringstream hs(head);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  const auto cp = static_cast<std::size_t>(
+      std::find(header.begin(), header.end(), "competitive_ratio_path") - header.begin());
+  ASSERT_LT(cp, header.size());
+  std::size_t rows = 0;
+  while (std::getline(csv, row)) {
+    std::vector<std::string> cells;
+    std::stringstream rs(row);
+    for (std::string c; std::getline(rs, c, ',');) cells.push_back(c);
+    ASSERT_GT(cells.size(), cp) << row;
+    EXPECT_EQ(cells[cp], "") << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 16u);
+}
+
 TEST_F(BenchCli, BadExperimentFilesFailBeforeAnyRun) {
   struct Case {
     const char* name;
