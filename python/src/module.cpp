@@ -222,6 +222,7 @@ class PySim {
         r.metrics.swept_coverage = r.timeline.back().swept_coverage;
         r.metrics.coverage_reachable = r.timeline.back().coverage_reachable;
       }
+      r.metrics.swept_coverage_reachable = sim_->sweptCoverageReachable();
     }
     return r;
   }
