@@ -473,10 +473,14 @@ std::string variantSections(const ExperimentResults& res,
     os << "\n";
   }
 
-  os << "\n## What the modeling choices change\n\nPer finding: where the verdict differs between "
-        "variants, and the numbers behind it (means over the complete runs of the maps the "
-        "finding is about; the guard's share of the exploration time and the runs that touched "
-        "an obstacle, over all runs).\n\n";
+  os << "\n## What the modeling choices change\n\nPer finding: its verdict and effect under each "
+        "variant, the numbers behind them (means over the complete runs; the guard's share of "
+        "the exploration time and the runs that touched an obstacle, over all runs), and how "
+        "much each variant's settings move each group against the first variant ("
+     << names.front() << ").\n\n";
+  std::vector<std::string> settings;
+  for (const auto& v : spec.variants)
+    settings.push_back(v.set.empty() ? "no settings" : join(v.set));
   for (std::size_t k = 0; k < findings.front().size(); ++k) {
     const Finding& f0 = findings.front()[k];
     std::vector<std::string> verdicts;
@@ -485,20 +489,33 @@ std::string variantSections(const ExperimentResults& res,
       verdicts.push_back(std::string(verdictName(findings[v][k].overall)) + " under " + names[v]);
       same = same && findings[v][k].overall == f0.overall;
     }
-    os << "- **(" << f0.id << ")** " << (same ? "The same under every variant: " : "It changes: ")
+    os << "- **(" << f0.id << ")** "
+       << (same ? "The same verdict under every variant: " : "The verdict changes: ")
        << join(verdicts, "; ") << ".";
     if (f0.test == ClaimTest::Discordance) {
       std::vector<std::string> shares;
       for (std::size_t v = 0; v < findings.size(); ++v)
-        shares.push_back(names[v] + " " + fmt("%.0f%%", 100 * findings[v][k].share.estimate));
-      os << " Counterexamples: " << join(shares) << ".";
+        shares.push_back(names[v] + " " + percentInterval(findings[v][k].share));
+      os << " Counterexamples: " << join(shares)
+         << ". A model that changes how long strategies take (stops, holds, contacts) without "
+            "changing their paths as much makes more of them.";
     } else if (f0.test != ClaimTest::ExcessContrast) {
+      std::vector<std::string> effects;
+      for (std::size_t v = 0; v < findings.size(); ++v)
+        effects.push_back(fmt("%+.1f%% (d_z %.2f)", 100 * findings[v][k].mean_rel_diff,
+                              findings[v][k].mean_effect_size));
+      os << " Effect: " << join(effects, " / ") << ".";
+      std::vector<std::vector<double>> means;  // [group][variant]
+      std::vector<std::string> group_names;
       for (const std::string* label : {&f0.a_label, &f0.b_label}) {
         const std::vector<std::string> group = groupOfLabel(*label);
         if (group.empty()) continue;
         std::vector<std::string> metric, held, touched;
+        means.emplace_back();
+        group_names.push_back(*label);
         for (std::size_t v = 0; v < views.size(); ++v) {
           const GroupNumbers g = groupNumbers(views[v], group, f0);
+          means.back().push_back(g.metric_mean);
           metric.push_back(valueText(g.metric_mean, f0.unit));
           held.push_back(fmt("%.0f%%", 100 * g.held_share));
           touched.push_back(fmt("%zu/%zu", g.runs_with_contact, g.runs));
@@ -508,13 +525,20 @@ std::string variantSections(const ExperimentResults& res,
            << join(touched, " / ") << ".";
       }
       os << " (" << join(names, " / ") << ")";
-      if (!same) {
-        std::vector<std::string> rel;
-        for (std::size_t v = 0; v < findings.size(); ++v)
-          rel.push_back(fmt("%+.1f%%", 100 * findings[v][k].mean_rel_diff));
-        os << " The mean relative difference moves " << join(rel, " / ")
-           << ": the modeling choice that separates these variants moves the groups by "
-              "different amounts.";
+      if (means.size() == 2) {
+        std::vector<std::string> moves;
+        for (std::size_t v = 1; v < views.size(); ++v) {
+          auto change = [&](std::size_t g) {
+            return means[g][0] != 0.0 ? 100.0 * (means[g][v] / means[g][0] - 1.0) : 0.0;
+          };
+          moves.push_back(names[v] + " (" + settings[v] + ") moves " + group_names[0] + " by " +
+                          fmt("%+.1f%%", change(0)) + " and " + group_names[1] + " by " +
+                          fmt("%+.1f%%", change(1)));
+        }
+        if (!moves.empty())
+          os << " Against " << names.front() << ": " << join(moves, "; ")
+             << ". Where the two groups move by different amounts, that modeling choice shifts "
+                "the comparison.";
       }
     }
     os << "\n";
