@@ -266,6 +266,7 @@ std::vector<ExperimentRecord> runExperiment(const ExperimentSpec& spec, const st
             // compare like with like.
             ReferenceOptions ro;
             ro.target_block_m = referenceBlockM(config);
+            ro.threads = 1;  // the bench's workers already fill the cores
             const ReferenceTour tour = computeReferenceTour(*world, config, start, ro);
             ref.summary = {tour.tour_length_m, tour.tour_time_s, tour.viewpoints.size(),
                            tour.cover_solver};

@@ -3,6 +3,7 @@
 #include <glpk.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <thread>
 
 #include "grid/error.h"
 #include "reference/lemon_tsp.h"
@@ -47,17 +49,17 @@ double castRay(const TruthMap& truth, Cell from, double angle, double range, Mar
   const Cell end{from.x + static_cast<int>(std::lround(range * std::cos(angle))),
                  from.y + static_cast<int>(std::lround(range * std::sin(angle)))};
   const double r2 = range * range;
-  double reached = 0.0;
+  double reached2 = 0.0;  // squared: one square root per ray, not per cell
   walkGridLine(g, from, end, [&](std::size_t i, int x, int y, int) {
     if (truth[i] == CellState::Occupied) return false;
     const double dx = x - from.x, dy = y - from.y;
     const double d2 = dx * dx + dy * dy;
     if (d2 > r2) return false;
     mark(i);
-    reached = std::sqrt(d2);
+    reached2 = d2;
     return true;
   });
-  return reached;
+  return std::sqrt(reached2);
 }
 
 // Fans rays between angles a and b (reaches ra, rb) until neighbouring rays are at most half
@@ -625,23 +627,41 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
     if (c.x % spacing == spacing / 2 && c.y % spacing == spacing / 2)
       cand.push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<std::vector<std::uint32_t>> sets;
-  std::vector<std::uint32_t> stamp(targets.size(), kNone);
-  auto visibility = [&](std::uint32_t cell) {
+  const double ray_gap = std::max(0.5, 0.5 * block);  // [Units: cells]
+  // The targets 'cell' sees, sorted; 'id' is unique among the calls sharing 'stamp'.
+  auto visibility = [&](std::uint32_t cell, std::uint32_t id, std::vector<std::uint32_t>& stamp) {
     std::vector<std::uint32_t> seen;
-    const auto id = static_cast<std::uint32_t>(sets.size());
     auto mark = [&](std::size_t i) {
       const std::uint32_t t = target_of[i];
       if (t == kNone || stamp[t] == id) return;
       stamp[t] = id;
       seen.push_back(t);
     };
-    // Rays half a cell apart at their ends (a target they miss is repaired below).
-    scan360(truth, g.cellAt(cell), range, mark);
+    // Rays half a target apart at their ends: half a cell for cell targets, half a block for
+    // blocks (a ray through any cell of a block sees it). A target they miss is repaired below.
+    scan360(truth, g.cellAt(cell), range, mark, ray_gap);
     std::sort(seen.begin(), seen.end());
     return seen;
   };
-  for (const std::uint32_t c : cand) sets.push_back(visibility(c));
+  // Each candidate's set on its own: the same sets for any number of threads.
+  std::vector<std::vector<std::uint32_t>> sets(cand.size());
+  {
+    const unsigned threads = std::clamp<unsigned>(
+        options.threads > 0 ? static_cast<unsigned>(options.threads)
+                            : std::max(1u, std::thread::hardware_concurrency()),
+        1u, static_cast<unsigned>(std::max<std::size_t>(1, cand.size())));
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      std::vector<std::uint32_t> stamp(targets.size(), kNone);
+      for (std::size_t k = next++; k < cand.size(); k = next++)
+        sets[k] = visibility(cand[k], static_cast<std::uint32_t>(k), stamp);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  std::vector<std::uint32_t> stamp(targets.size(), kNone);  // for the repairs below
   // 4. Every target gets a candidate that sees it: one not seen by the lattice adds its
   //    witness (which sees it by a checked line of sight, even if no ray of the fan met it).
   {
@@ -659,7 +679,7 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
       std::size_t ci;
       if (it == cand.end()) {
         cand.push_back(w);
-        sets.push_back(visibility(w));
+        sets.push_back(visibility(w, static_cast<std::uint32_t>(sets.size()), stamp));
         ci = sets.size() - 1;
         for (const std::uint32_t u : sets[ci]) covered[u] = 1;
       } else {

@@ -41,9 +41,12 @@ struct ReferenceOptions {
   /// on every machine); the time limit is a safety net only. [Units: s]
   std::size_t ilp_max_candidates = 600;
   std::size_t ilp_max_rows = 2000;
-  long ilp_work_limit = 600'000;
+  long ilp_work_limit = 150'000;
   double ilp_time_limit_s = 60.0;
   bool use_ilp = true;
+  /// Threads for the candidates' visibility (0: every core). The result does not depend on
+  /// it; exsim bench uses 1 (its runs already fill the cores).
+  int threads = 0;
 };
 
 struct ReferenceTour {

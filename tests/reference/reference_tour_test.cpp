@@ -98,7 +98,7 @@ TEST(ReferenceTour, LShapedCorridorSeesEverythingAndRoundsTheCorner) {
 }
 
 // A cluttered room: every observable cell seen, the ILP never worse than greedy, and the same
-// result twice (deterministic).
+// result with one thread as with three (deterministic).
 TEST(ReferenceTour, ClutteredRoomIsCoveredAndDeterministic) {
   TruthMap t = exsim_test::walledRoom(120, 90, 0.05);
   exsim_test::occupyBox(t, 30, 20, 40, 30);
@@ -107,10 +107,15 @@ TEST(ReferenceTour, ClutteredRoomIsCoveredAndDeterministic) {
   const SimConfig c = rangeConfig(30.0);
   auto w = World::prepare("room", "test", t);
   const Pose2 start{1.0, 1.0, 0.3};
-  const ReferenceTour a = computeReferenceTour(*w, c, start);
-  const ReferenceTour b = computeReferenceTour(*w, c, start);
+  ReferenceOptions one_thread, three_threads;
+  one_thread.threads = 1;
+  three_threads.threads = 3;
+  const ReferenceTour a = computeReferenceTour(*w, c, start, one_thread);
+  const ReferenceTour b = computeReferenceTour(*w, c, start, three_threads);
+  // The same with any number of threads for the visibility.
   EXPECT_EQ(a.viewpoints, b.viewpoints);
   EXPECT_EQ(a.tour_length_m, b.tour_length_m);
+  EXPECT_EQ(a.candidates, b.candidates);
   ASSERT_TRUE(a.ilp_viewpoints.has_value());
   EXPECT_LE(*a.ilp_viewpoints, a.greedy_viewpoints);
   EXPECT_GE(a.viewpoints.size(), 2u);  // the half wall hides one side from the start
