@@ -58,7 +58,8 @@ std::string withoutWallColumns(const std::string& csv) {
 class ShardCli : public ::testing::Test {
  protected:
   void SetUp() override { spit(dir_.file("exp.yaml"), experiment()); }
-  std::string exp() const { return "'" + dir_.file("exp.yaml") + "'"; }
+  // Appended, not "'" + ...: GCC 12 warns (-Wrestrict, a false positive) on that once inlined.
+  std::string exp() const { return std::string("'").append(dir_.file("exp.yaml")).append("'"); }
   CliRun bench(const std::string& args) {
     return exsim(dir_, "bench " + exp() + " --no-figures " + args);
   }
@@ -91,6 +92,14 @@ TEST_F(ShardCli, ShardsMergedEqualOneBench) {
   EXPECT_EQ(withoutWallColumns(slurp(dir_.file("merged/runs.csv"))), expected);
   EXPECT_EQ(slurp(dir_.file("merged/summary.csv")), slurp(dir_.file("whole/summary.csv")));
   EXPECT_EQ(slurp(dir_.file("merged/experiment.yaml")), slurp(dir_.file("whole/experiment.yaml")));
+  // The reference tours travel too: the same files as the whole bench wrote.
+  std::size_t tours = 0;
+  for (const auto& e : fs::directory_iterator(dir_.file("whole/reference"))) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(slurp(dir_.file("merged/reference/" + name)), slurp(e.path().string())) << name;
+    ++tours;
+  }
+  EXPECT_GT(tours, 0u);
   // The expanded collection is listed in experiment.yaml.
   const std::string copy = slurp(dir_.file("merged/experiment.yaml"));
   for (const char* name : {"exsim-he-003.json", "simple@3", "lse-arena"})
