@@ -4,19 +4,12 @@
 #include <filesystem>
 
 #include "experiment/run_output.h"
+#include "experiment/text_format.h"
 #include "grid/error.h"
 
 namespace exsim {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string mapStem(const std::string& map) {
-  return fs::path(map).stem().string();
-}
-
-}  // namespace
 
 bool isCompleteRun(const RunResult& r) {
   return r.status == RunStatus::Complete || r.status == RunStatus::Finished;
@@ -85,7 +78,7 @@ ExperimentResults readExperimentResults(const ExperimentSpec& spec, const std::s
     rec.run.map = head.map;
     rec.run.strategy = head.strategy;
     for (std::size_t m = 0; m < spec.maps.size(); ++m) {
-      if (mapStem(spec.maps[m]) == head.map || spec.maps[m] == head.map) {
+      if (mapStemOf(spec.maps[m]) == head.map || spec.maps[m] == head.map) {
         rec.run.map_index = m;
         rec.run.map = spec.maps[m];
       }

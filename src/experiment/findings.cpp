@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 
+#include "experiment/text_format.h"
 #include "grid/bundled_maps.h"
 #include "grid/map_generators.h"
 
@@ -16,39 +17,6 @@ namespace exsim {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fmt(const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  return buf;
-}
-
-std::string mapStem(const std::string& map) {
-  return fs::path(map).stem().string();
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
-  return s;
-}
 
 // The runs of one map by start and strategy.
 struct MapRuns {
@@ -65,7 +33,7 @@ std::vector<MapRuns> groupRuns(const ExperimentResults& res) {
   std::vector<MapRuns> maps(spec.maps.size());
   std::vector<std::pair<double, std::size_t>> areas;
   for (std::size_t m = 0; m < spec.maps.size(); ++m) {
-    maps[m].name = mapStem(spec.maps[m]);
+    maps[m].name = mapStemOf(spec.maps[m]);
     if (auto b = findBundledMap(spec.maps[m])) maps[m].kind = b->kind;
     if (auto g = parseGeneratedMapName(spec.maps[m])) maps[m].kind = mapKindName(g->kind);
     maps[m].by_start.resize(static_cast<std::size_t>(std::max(0, spec.starts)));
@@ -83,7 +51,7 @@ std::vector<MapRuns> groupRuns(const ExperimentResults& res) {
     if (x.coverage > 0.01) area[r.run.map_index].push_back(x.explored_area_m2 / x.coverage);
   }
   for (std::size_t m = 0; m < maps.size(); ++m) {
-    maps[m].area_m2 = median(area[m]);
+    maps[m].area_m2 = sampleMedian(area[m]);
     if (!area[m].empty()) areas.emplace_back(maps[m].area_m2, m);
   }
   // The larger half (floor) by explored area: with the paper's five maps, the two campus maps.
@@ -122,7 +90,7 @@ std::vector<std::string> present(const ExperimentSpec& spec,
 }
 
 std::string groupLabel(const std::string& label, const std::vector<std::string>& group) {
-  return label.empty() ? join(group, "+") : label + " (" + join(group, "+") + ")";
+  return label.empty() ? joinText(group, "+") : label + " (" + joinText(group, "+") + ")";
 }
 
 // Paired rows of "group a > group b" (or similar) for every map.
@@ -191,9 +159,9 @@ std::string tally(const std::vector<FindingRow>& rows, bool large_only) {
         break;
     }
   }
-  std::string s = fmt("supported on %d of %d %s, not supported on %d, mixed on %d", sup, n,
-                      large_only ? "large maps" : "maps", nots, mixed);
-  if (untestable) s += fmt(", not testable on %d", untestable);
+  std::string s = formatText("supported on %d of %d %s, not supported on %d, mixed on %d", sup, n,
+                             large_only ? "large maps" : "maps", nots, mixed);
+  if (untestable) s += formatText(", not testable on %d", untestable);
   return s;
 }
 
@@ -230,7 +198,7 @@ std::string generatedMeasure(const Claim& c, const std::string& a, const std::st
       return "Per start: " + c.metric + " of " + a + " against " + b + "; holds when " + a +
              " has the larger value.";
     case ClaimTest::Similar:
-      return fmt(
+      return formatText(
           "Per start: %s of %s against %s; a pair holds when they differ by at most %.0f%% "
           "of their mean.",
           c.metric.c_str(), a.c_str(), b.c_str(), 100 * rule.similar_tolerance);
@@ -333,7 +301,7 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
         break;
       case ClaimTest::Discordance: {
         const std::vector<std::string> group = c.a.empty() ? res.spec.strategies : a;
-        f.a_label = join(group, "+");
+        f.a_label = joinText(group, "+");
         f.holds_label = "counterexamples";
         f.fails_label = "trials";
         for (const MapRuns& m : maps) {
@@ -451,20 +419,22 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
                           " and on " + mc.maps_b + " maps)");
           continue;
         }
-        const Verdict v = mean(xa) > mean(xb) ? Verdict::Supported : Verdict::NotSupported;
+        const Verdict v =
+            sampleMean(xa) > sampleMean(xb) ? Verdict::Supported : Verdict::NotSupported;
         verdicts.push_back(v);
         const bool named = mc.maps_a != "large" && mc.maps_a != "small";
         parts.push_back(
-            named ? fmt("%s: excess %+.1f%% on %s against %+.1f%% on %s (%s)", mc.label.c_str(),
-                        100 * mean(xa), join(na).c_str(), 100 * mean(xb), join(nb).c_str(),
-                        verdictName(v))
-                  : fmt("%s: mean excess %+.1f%% on the %s maps against %+.1f%% on the %s ones "
+            named ? formatText("%s: excess %+.1f%% on %s against %+.1f%% on %s (%s)",
+                               mc.label.c_str(), 100 * sampleMean(xa), joinText(na).c_str(),
+                               100 * sampleMean(xb), joinText(nb).c_str(), verdictName(v))
+                  : formatText(
+                        "%s: mean excess %+.1f%% on the %s maps against %+.1f%% on the %s ones "
                         "(%s)",
-                        mc.label.c_str(), 100 * mean(xa), mc.maps_a.c_str(), 100 * mean(xb),
-                        mc.maps_b.c_str(), verdictName(v)));
+                        mc.label.c_str(), 100 * sampleMean(xa), mc.maps_a.c_str(),
+                        100 * sampleMean(xb), mc.maps_b.c_str(), verdictName(v)));
       }
       f.overall = combine(verdicts);
-      f.summary = join(parts, "; ");
+      f.summary = joinText(parts, "; ");
       continue;
     }
     std::vector<Verdict> vs;
@@ -480,15 +450,16 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
       f.trials += r.trials;
       f.counterexamples += r.counterexamples;
     }
-    f.mean_rel_diff = mean(rel);
-    f.mean_effect_size = mean(eff);
+    f.mean_rel_diff = sampleMean(rel);
+    f.mean_effect_size = sampleMean(eff);
     if (c.test == ClaimTest::Discordance) {
       f.share = wilsonInterval(static_cast<int>(f.counterexamples), static_cast<int>(f.trials));
       f.overall = existenceVerdict(f.trials, f.share, rule);
       f.summary =
           f.trials == 0
               ? std::string("no two strategies ended complete from one start")
-              : fmt("%zu of %zu same-start pairs (%.0f%%, 95%% interval %.0f–%.0f%%) had the "
+              : formatText(
+                    "%zu of %zu same-start pairs (%.0f%%, 95%% interval %.0f–%.0f%%) had the "
                     "smaller %s but the larger %s; the claim needs the interval above %.0f%%",
                     f.counterexamples, f.trials, 100 * f.share.estimate, 100 * f.share.lo,
                     100 * f.share.hi, c.metric.c_str(), c.other_metric.c_str(),

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "experiment/statistics.h"
+#include "experiment/text_format.h"
 
 namespace exsim {
 
@@ -59,20 +60,6 @@ Verdict negateVerdict(Verdict v) {
 
 namespace {
 
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 PairedTest describePairs(const std::vector<double>& a, const std::vector<double>& b,
                          std::uint64_t seed) {
   PairedTest t;
@@ -82,11 +69,11 @@ PairedTest describePairs(const std::vector<double>& a, const std::vector<double>
     d.push_back(a[i] - b[i]);
     if (b[i] != 0.0) rel.push_back((a[i] - b[i]) / std::abs(b[i]));
   }
-  t.mean_a = mean(std::vector<double>(a.begin(), a.begin() + static_cast<long>(t.pairs)));
-  t.mean_b = mean(std::vector<double>(b.begin(), b.begin() + static_cast<long>(t.pairs)));
-  t.mean_diff = mean(d);
-  t.median_diff = median(d);
-  t.mean_rel_diff = mean(rel);
+  t.mean_a = sampleMean(std::vector<double>(a.begin(), a.begin() + static_cast<long>(t.pairs)));
+  t.mean_b = sampleMean(std::vector<double>(b.begin(), b.begin() + static_cast<long>(t.pairs)));
+  t.mean_diff = sampleMean(d);
+  t.median_diff = sampleMedian(d);
+  t.mean_rel_diff = sampleMean(rel);
   const PairedDifference boot =
       pairedBootstrap(std::vector<double>(a.begin(), a.begin() + static_cast<long>(t.pairs)),
                       std::vector<double>(b.begin(), b.begin() + static_cast<long>(t.pairs)), seed);

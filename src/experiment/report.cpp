@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "experiment/run_output.h"
+#include "experiment/text_format.h"
 #include "grid/error.h"
 #include "sim/reachable.h"
 
@@ -18,54 +19,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  return buf;
-}
-
-std::string mapStem(const std::string& map) {
-  return fs::path(map).stem().string();
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
-  return s;
-}
-
 std::string statusLine(const StatusCounts& c) {
-  std::string s = fmt("%zu complete, %zu timeout, %zu stuck", c.complete, c.timeout, c.stuck);
-  if (c.finished) s += fmt(", %zu finished by the operator", c.finished);
-  if (c.other) s += fmt(", %zu other", c.other);
+  std::string s =
+      formatText("%zu complete, %zu timeout, %zu stuck", c.complete, c.timeout, c.stuck);
+  if (c.finished) s += formatText(", %zu finished by the operator", c.finished);
+  if (c.other) s += formatText(", %zu other", c.other);
   return s;
 }
 
 std::string valueText(double v, const std::string& unit) {
-  if (unit == "s") return fmt("%.1f", v);
-  if (unit == "m") return fmt("%.2f", v);
-  return fmt("%.3f", v);
+  if (unit == "s") return formatText("%.1f", v);
+  if (unit == "m") return formatText("%.2f", v);
+  return formatText("%.3f", v);
 }
 
 std::string pText(double p) {
-  return p >= 0.001 ? fmt("%.3f", p) : fmt("%.1e", p);
+  return p >= 0.001 ? formatText("%.3f", p) : formatText("%.1e", p);
 }
 
 std::string startsText(int n) {
@@ -73,7 +42,7 @@ std::string startsText(int n) {
 }
 
 std::string percentInterval(const Proportion& p) {
-  return fmt("%.0f%% [%.0f, %.0f]", 100 * p.estimate, 100 * p.lo, 100 * p.hi);
+  return formatText("%.0f%% [%.0f, %.0f]", 100 * p.estimate, 100 * p.lo, 100 * p.hi);
 }
 
 std::string findingTable(const Finding& f) {
@@ -83,11 +52,11 @@ std::string findingTable(const Finding& f) {
           "share [95 % interval] | starts needed | verdict |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
     for (const FindingRow& r : f.rows) {
-      os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | " << fmt("%.1f", r.area_m2)
-         << " | " << r.test.pairs << " (" << r.excluded << ") | " << r.trials << " | "
-         << r.counterexamples << " | " << (r.trials ? percentInterval(r.share) : std::string("–"))
-         << " | " << startsText(r.test.starts_needed) << " | **" << verdictName(r.test.verdict)
-         << "** |\n";
+      os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | "
+         << formatText("%.1f", r.area_m2) << " | " << r.test.pairs << " (" << r.excluded << ") | "
+         << r.trials << " | " << r.counterexamples << " | "
+         << (r.trials ? percentInterval(r.share) : std::string("–")) << " | "
+         << startsText(r.test.starts_needed) << " | **" << verdictName(r.test.verdict) << "** |\n";
     }
     return os.str();
   }
@@ -95,9 +64,9 @@ std::string findingTable(const Finding& f) {
     os << "| map | large | free area [m²] | starts paired | mean relative excess of " << f.a_label
        << " over " << f.b_label << " |\n|---|---|---:|---:|---:|\n";
     for (const FindingRow& r : f.rows) {
-      os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | " << fmt("%.1f", r.area_m2)
-         << " | " << r.test.pairs << " | "
-         << (r.test.pairs ? fmt("%+.1f%%", 100 * r.test.mean_rel_diff) : std::string("–"))
+      os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | "
+         << formatText("%.1f", r.area_m2) << " | " << r.test.pairs << " | "
+         << (r.test.pairs ? formatText("%+.1f%%", 100 * r.test.mean_rel_diff) : std::string("–"))
          << " |\n";
     }
     return os.str();
@@ -110,19 +79,20 @@ std::string findingTable(const Finding& f) {
      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const FindingRow& r : f.rows) {
     const PairedTest& t = r.test;
-    os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | " << fmt("%.1f", r.area_m2)
-       << " | " << t.pairs << " (" << r.excluded << ") | " << t.holds << " | " << t.fails << " | "
-       << t.ties << " | " << valueText(t.mean_a, f.unit) << " | " << valueText(t.mean_b, f.unit)
-       << " | " << valueText(t.mean_diff, f.unit) << " [" << valueText(t.diff_lo, f.unit) << ", "
-       << valueText(t.diff_hi, f.unit) << "] | " << fmt("%+.1f%%", 100 * t.mean_rel_diff) << " | "
-       << fmt("%.2f", t.effect_size) << " | " << pText(t.p_value) << " | " << pText(t.p_holm)
-       << " | " << startsText(t.starts_needed) << " | **" << verdictName(t.verdict) << "** |\n";
+    os << "| " << r.map << " | " << (r.large ? "yes" : "no") << " | "
+       << formatText("%.1f", r.area_m2) << " | " << t.pairs << " (" << r.excluded << ") | "
+       << t.holds << " | " << t.fails << " | " << t.ties << " | " << valueText(t.mean_a, f.unit)
+       << " | " << valueText(t.mean_b, f.unit) << " | " << valueText(t.mean_diff, f.unit) << " ["
+       << valueText(t.diff_lo, f.unit) << ", " << valueText(t.diff_hi, f.unit) << "] | "
+       << formatText("%+.1f%%", 100 * t.mean_rel_diff) << " | " << formatText("%.2f", t.effect_size)
+       << " | " << pText(t.p_value) << " | " << pText(t.p_holm) << " | "
+       << startsText(t.starts_needed) << " | **" << verdictName(t.verdict) << "** |\n";
   }
   return os.str();
 }
 
 std::string pm(const Stats& s, const char* f) {
-  return fmt(f, s.mean) + " ± " + fmt(f, s.std);
+  return formatText(f, s.mean) + " ± " + formatText(f, s.std);
 }
 
 }  // namespace
@@ -161,13 +131,13 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
       if (x.coverage > 0.01) free_est.push_back(x.explored_area_m2 / x.coverage);
     }
     if (reach.empty() || free_est.empty()) continue;
-    const double a = median(reach), f = median(free_est);
+    const double a = sampleMedian(reach), f = sampleMedian(free_est);
     if (a < kSmallReachableShare * f)
       notes.push_back(
-          fmt("**%s**: the robot can see only %.0f of about %.0f m² of free space "
-              "(%.0f %%): openings narrower than the robot. Read `coverage` "
-              "against that, or use `coverage_reachable`.",
-              map_names[m].c_str(), a, f, 100 * a / f));
+          formatText("**%s**: the robot can see only %.0f of about %.0f m² of free space "
+                     "(%.0f %%): openings narrower than the robot. Read `coverage` "
+                     "against that, or use `coverage_reachable`.",
+                     map_names[m].c_str(), a, f, 100 * a / f));
   }
   for (const auto& n : notes) os << "\n- " << n;
   if (!notes.empty()) os << "\n";
@@ -199,14 +169,16 @@ std::string reachableAndCompetitiveSection(const ExperimentResults& res,
       if (n == 0) continue;
       any_ratio = any_ratio || !crp.empty();
       auto med = [&](const std::vector<double>& v, const char* f) {
-        return v.empty() ? std::string("–") : fmt(f, median(v));
+        return v.empty() ? std::string("–") : formatText(f, sampleMedian(v));
       };
       os << "| " << map_names[m] << " | " << s << " | " << n << " | " << med(reach, "%.1f") << " | "
-         << (cov.empty() ? std::string("–") : fmt("%.1f%%", 100 * median(cov))) << " | "
-         << (swept.empty() ? std::string("–") : fmt("%.1f%%", 100 * median(swept))) << " | "
-         << (t90.empty() ? std::string("–") : fmt("%.0f", median(t90))) << fmt(" (%zu)", t90.size())
-         << " | " << (st90.empty() ? std::string("–") : fmt("%.0f", median(st90)))
-         << fmt(" (%zu)", st90.size()) << " | " << med(tour_m, "%.1f") << " | "
+         << (cov.empty() ? std::string("–") : formatText("%.1f%%", 100 * sampleMedian(cov)))
+         << " | "
+         << (swept.empty() ? std::string("–") : formatText("%.1f%%", 100 * sampleMedian(swept)))
+         << " | " << (t90.empty() ? std::string("–") : formatText("%.0f", sampleMedian(t90)))
+         << formatText(" (%zu)", t90.size()) << " | "
+         << (st90.empty() ? std::string("–") : formatText("%.0f", sampleMedian(st90)))
+         << formatText(" (%zu)", st90.size()) << " | " << med(tour_m, "%.1f") << " | "
          << med(tour_s, "%.0f") << " | " << med(crp, "%.2f") << " | " << med(crt, "%.2f") << " |\n";
     }
   }
@@ -237,7 +209,7 @@ std::string modelSections(const ExperimentResults& res,
   const ExperimentSpec& spec = res.spec;
   std::ostringstream os;
   std::vector<std::string> map_names;
-  for (const auto& m : spec.maps) map_names.push_back(mapStem(m));
+  for (const auto& m : spec.maps) map_names.push_back(mapStemOf(m));
   const std::vector<std::string> all_strategies = allStrategies(res);
 
   os << "\n"
@@ -265,10 +237,12 @@ std::string modelSections(const ExperimentResults& res,
       if (len.empty()) continue;
       const Stats l = computeStats(len), t = computeStats(time);
       os << "| " << s << " | " << l.n << " | " << complete << " | " << pm(l, "%.2f") << " | "
-         << fmt("%.2f", l.median) << " | " << fmt("%.2f – %.2f", l.min, l.max) << " | "
-         << pm(t, "%.1f") << " | " << fmt("%.1f", t.median) << " | "
-         << fmt("%.1f – %.1f", t.min, t.max) << " | " << fmt("%.1f%%", 100 * mean(cov)) << " | "
-         << fmt("%.1f%%", 100 * mean(swept)) << " | " << fmt("%.3f", mean(turn)) << " |\n";
+         << formatText("%.2f", l.median) << " | " << formatText("%.2f – %.2f", l.min, l.max)
+         << " | " << pm(t, "%.1f") << " | " << formatText("%.1f", t.median) << " | "
+         << formatText("%.1f – %.1f", t.min, t.max) << " | "
+         << formatText("%.1f%%", 100 * sampleMean(cov)) << " | "
+         << formatText("%.1f%%", 100 * sampleMean(swept)) << " | "
+         << formatText("%.3f", sampleMean(turn)) << " |\n";
     }
   }
 
@@ -317,17 +291,17 @@ std::string modelSections(const ExperimentResults& res,
         "method** (every per-map sign test of this section is one family); verdicts use the "
         "corrected value: **supported** when the relation holds at more starts than the "
         "opposite and p (Holm) ≤ "
-     << fmt("%.3g", rule.alpha)
+     << formatText("%.3g", rule.alpha)
      << "; **not supported** when it holds at no more starts than the opposite; **mixed** "
         "otherwise. With n paired starts the smallest possible one-sided p is 2^-n, so small "
         "experiments can give at most *mixed*. *Starts needed* is the number of starts per map "
         "at which the sign test would reach "
-     << fmt("%.0f", 100 * rule.power)
+     << formatText("%.0f", 100 * rule.power)
      << " % power at the observed share of holding pairs, at the strictest level of Holm's "
         "method (α / number of tests); '–' where the data show no effect in the claimed "
         "direction. Existence claims (d) are decided by the 95 % Wilson interval of the share "
         "of counterexamples: supported when it lies above "
-     << fmt("%.0f", 100 * rule.existence_share)
+     << formatText("%.0f", 100 * rule.existence_share)
      << " %, not supported when it lies below. Over maps: supported (or not) when every "
         "testable map agrees, mixed otherwise.\n\n";
   for (const Finding& f : findings) {
@@ -338,11 +312,11 @@ std::string modelSections(const ExperimentResults& res,
     os << "**Overall: " << verdictName(f.overall) << "** — " << f.summary;
     if (f.test != ClaimTest::ExcessContrast)
       os << (f.starts_needed >= 0
-                 ? fmt("; starts needed for %.0f %% power: %d per map", 100 * rule.power,
-                       f.starts_needed)
+                 ? formatText("; starts needed for %.0f %% power: %d per map", 100 * rule.power,
+                              f.starts_needed)
                  : std::string("; no map shows the effect, so no number of starts would "
                                "support it"))
-         << fmt(" (this experiment: %d)", spec.starts);
+         << formatText(" (this experiment: %d)", spec.starts);
     os << ".\n\n";
   }
   os << "Large maps (the larger half by free area, estimated per run as explored area over "
@@ -350,10 +324,10 @@ std::string modelSections(const ExperimentResults& res,
   std::vector<std::string> large;
   if (!findings.empty()) {
     for (const auto& r : findings.front().rows) {
-      if (r.large) large.push_back(r.map + fmt(" (%.0f m²)", r.area_m2));
+      if (r.large) large.push_back(r.map + formatText(" (%.0f m²)", r.area_m2));
     }
   }
-  os << (large.empty() ? std::string("none (needs at least two maps)") : join(large)) << ".\n";
+  os << (large.empty() ? std::string("none (needs at least two maps)") : joinText(large)) << ".\n";
   return os.str();
 }
 
@@ -363,7 +337,7 @@ std::string effectCell(const Finding& f) {
   if (f.test == ClaimTest::Discordance) {
     if (f.trials) s += " (" + percentInterval(f.share) + ")";
   } else if (f.test != ClaimTest::ExcessContrast && f.overall != Verdict::NotTestable) {
-    s += fmt(" (%+.0f%%, d_z %.1f)", 100 * f.mean_rel_diff, f.mean_effect_size);
+    s += formatText(" (%+.0f%%, d_z %.1f)", 100 * f.mean_rel_diff, f.mean_effect_size);
   }
   return s;
 }
@@ -391,7 +365,7 @@ GroupNumbers groupNumbers(const ExperimentResults& view, const std::vector<std::
     if (!isCompleteRun(r.result)) continue;
     if (const auto v = claimMetricValue(view, i, f.metric)) values.push_back(*v);
   }
-  g.metric_mean = mean(values);
+  g.metric_mean = sampleMean(values);
   g.held_share = time > 0 ? held / time : 0.0;
   return g;
 }
@@ -443,9 +417,9 @@ std::string variantSections(const ExperimentResults& res,
     }
     std::vector<std::string> set;
     for (const auto& kv : spec.variants[v].set) set.push_back("`" + kv + "`");
-    os << "| " << names[v] << " | " << (set.empty() ? std::string("(none)") : join(set)) << " | "
-       << runs << " | " << complete << " | " << touched << " | " << contacts << " | "
-       << fmt("%.1f%%", time > 0 ? 100 * held / time : 0.0) << " |\n";
+    os << "| " << names[v] << " | " << (set.empty() ? std::string("(none)") : joinText(set))
+       << " | " << runs << " | " << complete << " | " << touched << " | " << contacts << " | "
+       << formatText("%.1f%%", time > 0 ? 100 * held / time : 0.0) << " |\n";
   }
   os << "\nA model whose robot drives into walls is not a fair winner: read the verdicts of a "
         "variant with contacts with that in mind.\n";
@@ -480,7 +454,7 @@ std::string variantSections(const ExperimentResults& res,
      << names.front() << ").\n\n";
   std::vector<std::string> settings;
   for (const auto& v : spec.variants)
-    settings.push_back(v.set.empty() ? "no settings" : join(v.set));
+    settings.push_back(v.set.empty() ? "no settings" : joinText(v.set));
   for (std::size_t k = 0; k < findings.front().size(); ++k) {
     const Finding& f0 = findings.front()[k];
     std::vector<std::string> verdicts;
@@ -491,20 +465,20 @@ std::string variantSections(const ExperimentResults& res,
     }
     os << "- **(" << f0.id << ")** "
        << (same ? "The same verdict under every variant: " : "The verdict changes: ")
-       << join(verdicts, "; ") << ".";
+       << joinText(verdicts, "; ") << ".";
     if (f0.test == ClaimTest::Discordance) {
       std::vector<std::string> shares;
       for (std::size_t v = 0; v < findings.size(); ++v)
         shares.push_back(names[v] + " " + percentInterval(findings[v][k].share));
-      os << " Counterexamples: " << join(shares)
+      os << " Counterexamples: " << joinText(shares)
          << ". A model that changes how long strategies take (stops, holds, contacts) without "
             "changing their paths as much makes more of them.";
     } else if (f0.test != ClaimTest::ExcessContrast) {
       std::vector<std::string> effects;
       for (std::size_t v = 0; v < findings.size(); ++v)
-        effects.push_back(fmt("%+.1f%% (d_z %.2f)", 100 * findings[v][k].mean_rel_diff,
-                              findings[v][k].mean_effect_size));
-      os << " Effect: " << join(effects, " / ") << ".";
+        effects.push_back(formatText("%+.1f%% (d_z %.2f)", 100 * findings[v][k].mean_rel_diff,
+                                     findings[v][k].mean_effect_size));
+      os << " Effect: " << joinText(effects, " / ") << ".";
       std::vector<std::vector<double>> means;  // [group][variant]
       std::vector<std::string> group_names;
       for (const std::string* label : {&f0.a_label, &f0.b_label}) {
@@ -517,14 +491,14 @@ std::string variantSections(const ExperimentResults& res,
           const GroupNumbers g = groupNumbers(views[v], group, f0);
           means.back().push_back(g.metric_mean);
           metric.push_back(valueText(g.metric_mean, f0.unit));
-          held.push_back(fmt("%.0f%%", 100 * g.held_share));
-          touched.push_back(fmt("%zu/%zu", g.runs_with_contact, g.runs));
+          held.push_back(formatText("%.0f%%", 100 * g.held_share));
+          touched.push_back(formatText("%zu/%zu", g.runs_with_contact, g.runs));
         }
-        os << " " << *label << ": " << f0.metric << " " << join(metric, " / ")
-           << ", held by the guard " << join(held, " / ") << " of the time, runs with contact "
-           << join(touched, " / ") << ".";
+        os << " " << *label << ": " << f0.metric << " " << joinText(metric, " / ")
+           << ", held by the guard " << joinText(held, " / ") << " of the time, runs with contact "
+           << joinText(touched, " / ") << ".";
       }
-      os << " (" << join(names, " / ") << ")";
+      os << " (" << joinText(names, " / ") << ")";
       if (means.size() == 2) {
         std::vector<std::string> moves;
         for (std::size_t v = 1; v < views.size(); ++v) {
@@ -532,11 +506,11 @@ std::string variantSections(const ExperimentResults& res,
             return means[g][0] != 0.0 ? 100.0 * (means[g][v] / means[g][0] - 1.0) : 0.0;
           };
           moves.push_back(names[v] + " (" + settings[v] + ") moves " + group_names[0] + " by " +
-                          fmt("%+.1f%%", change(0)) + " and " + group_names[1] + " by " +
-                          fmt("%+.1f%%", change(1)));
+                          formatText("%+.1f%%", change(0)) + " and " + group_names[1] + " by " +
+                          formatText("%+.1f%%", change(1)));
         }
         if (!moves.empty())
-          os << " Against " << names.front() << ": " << join(moves, "; ")
+          os << " Against " << names.front() << ": " << joinText(moves, "; ")
              << ". Where the two groups move by different amounts, that modeling choice shifts "
                 "the comparison.";
       }
@@ -548,7 +522,7 @@ std::string variantSections(const ExperimentResults& res,
     os << "\n## Variant " << names[v] << "\n";
     std::vector<std::string> set;
     for (const auto& kv : spec.variants[v].set) set.push_back("`" + kv + "`");
-    os << "\nSettings: " << (set.empty() ? std::string("the experiment's own") : join(set))
+    os << "\nSettings: " << (set.empty() ? std::string("the experiment's own") : joinText(set))
        << ".\n";
     const std::string prefix = "figures/" + names[v] + "/";
     std::vector<std::string> figs;
@@ -568,19 +542,19 @@ std::string reportMarkdown(const ExperimentResults& res,
   const bool named = spec.namedVariants();
   std::ostringstream os;
   std::vector<std::string> map_names;
-  for (const auto& m : spec.maps) map_names.push_back(mapStem(m));
+  for (const auto& m : spec.maps) map_names.push_back(mapStemOf(m));
   os << "# Experiment report: " << fs::path(res.dir).lexically_normal().filename().string()
      << "\n\n";
   os << "Written by `exsim report` from the runs in this directory; the experiment file is "
         "`experiment.yaml` (a copy of the file given to `exsim bench`).\n\n";
-  os << "- Maps: " << join(map_names) << "\n";
+  os << "- Maps: " << joinText(map_names) << "\n";
   os << "- Random starts per map: " << spec.starts << ", seed " << spec.seed << "\n";
-  os << "- Strategies: " << join(spec.strategies) << "\n";
+  os << "- Strategies: " << joinText(spec.strategies) << "\n";
   const std::size_t variant_count = std::max<std::size_t>(1, spec.variants.size());
   if (named) {
     std::vector<std::string> names;
     for (const auto& v : spec.variants) names.push_back(v.name);
-    os << "- Variants: " << join(names) << " (the same starts for each)\n";
+    os << "- Variants: " << joinText(names) << " (the same starts for each)\n";
   }
   if (!spec.operator_runs.empty()) os << "- Operator runs: " << spec.operator_runs.size() << "\n";
   const std::size_t expected = spec.maps.size() * static_cast<std::size_t>(spec.starts) *

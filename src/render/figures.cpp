@@ -359,6 +359,21 @@ Figure coverageFigure(const ExperimentResults& res, const FigureOptions& options
 
 namespace {
 
+// Saves 'f' as out_dir/stem.png and/or .svg (options) and lists the files in 'written'
+// (relative to 'relative_to' when given).
+void saveFigure(const Figure& f, const std::string& out_dir, const std::string& stem,
+                const FigureOptions& options, const std::string& relative_to,
+                std::vector<std::string>& written) {
+  for (const char* ext : {".png", ".svg"}) {
+    if ((std::string(ext) == ".png" && !options.png) ||
+        (std::string(ext) == ".svg" && !options.svg))
+      continue;
+    const fs::path p = fs::path(out_dir) / (stem + ext);
+    f.save(p.string());
+    written.push_back(relative_to.empty() ? p.string() : fs::relative(p, relative_to).string());
+  }
+}
+
 // The figures of one model (one variant's view, or an experiment without variants).
 std::vector<std::string> writeModelFigures(const ExperimentResults& res, const std::string& out_dir,
                                            const FigureOptions& options,
@@ -368,14 +383,7 @@ std::vector<std::string> writeModelFigures(const ExperimentResults& res, const s
   if (ec) throw InputError(out_dir + ": cannot create the figure directory: " + ec.message());
   std::vector<std::string> written;
   auto save = [&](const Figure& f, const std::string& stem) {
-    for (const char* ext : {".png", ".svg"}) {
-      if ((std::string(ext) == ".png" && !options.png) ||
-          (std::string(ext) == ".svg" && !options.svg))
-        continue;
-      const fs::path p = fs::path(out_dir) / (stem + ext);
-      f.save(p.string());
-      written.push_back(relative_to.empty() ? p.string() : fs::relative(p, relative_to).string());
-    }
+    saveFigure(f, out_dir, stem, options, relative_to, written);
   };
   for (std::size_t m = 0; m < res.spec.maps.size(); ++m) {
     const auto world = loadWorld(res.spec.maps[m], res.spec.config);
@@ -452,18 +460,10 @@ std::vector<std::string> writeExperimentFigures(const ExperimentResults& res,
                                          options, relative_to);
     written.insert(written.end(), files.begin(), files.end());
   }
-  for (const auto& [metric, stem] :
-       {std::pair{BarMetric::PathLength, "variants_path_length"},
-        std::pair{BarMetric::ExplorationTime, "variants_exploration_time"}}) {
-    for (const char* ext : {".png", ".svg"}) {
-      if ((std::string(ext) == ".png" && !options.png) ||
-          (std::string(ext) == ".svg" && !options.svg))
-        continue;
-      const fs::path p = fs::path(out_dir) / (std::string(stem) + ext);
-      variantBarFigure(res, metric, options).save(p.string());
-      written.push_back(relative_to.empty() ? p.string() : fs::relative(p, relative_to).string());
-    }
-  }
+  saveFigure(variantBarFigure(res, BarMetric::PathLength, options), out_dir, "variants_path_length",
+             options, relative_to, written);
+  saveFigure(variantBarFigure(res, BarMetric::ExplorationTime, options), out_dir,
+             "variants_exploration_time", options, relative_to, written);
   return written;
 }
 
