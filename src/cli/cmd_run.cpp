@@ -21,10 +21,9 @@ namespace {
 void noteSmallReachableArea(const World& world, const Pose2& start, const RunMetrics& m) {
   const GridGeometry& g = world.truth.geometry();
   const Cell c = g.toCell(start.x, start.y);
-  if (!g.contains(c) || world.component.at(c) < 0) return;
-  const double free_m2 =
-      static_cast<double>(world.component_size[static_cast<std::size_t>(world.component.at(c))]) *
-      g.resolution * g.resolution;
+  const auto component = world.cachedComponent(c);
+  if (!component) return;
+  const double free_m2 = static_cast<double>(component->size) * g.resolution * g.resolution;
   if (m.reachable_area_m2 < kSmallReachableShare * free_m2) {
     std::fprintf(stderr,
                  "exsim: note: the robot can see only %.0f of the %.0f m^2 free around its start "

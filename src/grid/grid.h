@@ -1,5 +1,6 @@
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "grid/grid_geometry.h"
@@ -13,6 +14,9 @@ class Grid {
   Grid() = default;
   explicit Grid(const GridGeometry& geometry, T fill = T{})
       : geometry_(geometry), cells_(geometry.size(), fill) {}
+  /// A grid over 'geometry' holding 'cells' (one per cell, row-major).
+  Grid(const GridGeometry& geometry, std::vector<T>&& cells)
+      : geometry_(geometry), cells_(std::move(cells)) {}
 
   const GridGeometry& geometry() const { return geometry_; }
   int width() const { return geometry_.width; }

@@ -133,29 +133,34 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
                          start.x, start.y));
   }
   dt_ = scanner_.beamPeriod();
-  start_component_ = world_->component.at(sc);
-  start_component_size_ = world_->component_size[static_cast<std::size_t>(start_component_)];
   progress_anchor_ = {start.x, start.y};
-  in_start_component_.resize(world_->component.size());
-  for (std::size_t i = 0; i < in_start_component_.size(); ++i)
-    in_start_component_[i] = world_->component[i] == start_component_ ? 1 : 0;
+  // The start's component and the reachable observable cells are the world's (shared by
+  // every run from that component); a run with an exploration area keeps its own copies,
+  // cut to the area.
+  start_component_ = world_->cachedComponent(sc);
+  start_component_size_ = start_component_->size;
+  in_start_component_ = start_component_->mask.data();
+  reachable_ =
+      world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
+  in_observable_ = reachable_->observable.data();
+  observable_size_ = reachable_->observable_cells;
   // The exploration area: goals only inside, coverage counted inside.
   if (const std::vector<Vec2> area = config_.exploration.areaPolygon(); !area.empty()) {
     in_area_ = polygonMask(g, area);
-    start_component_size_ = 0;
-    for (std::size_t i = 0; i < in_start_component_.size(); ++i) {
-      in_start_component_[i] &= in_area_[i];
-      start_component_size_ += in_start_component_[i];
-    }
     goal_allowed_ = in_area_;
+    own_component_ = start_component_->mask;
+    own_observable_ = reachable_->observable;
+    start_component_size_ = 0;
+    observable_size_ = 0;
+    for (std::size_t i = 0; i < in_area_.size(); ++i) {
+      own_component_[i] &= in_area_[i];
+      own_observable_[i] &= in_area_[i];
+      start_component_size_ += own_component_[i];
+      observable_size_ += own_observable_[i];
+    }
+    in_start_component_ = own_component_.data();
+    in_observable_ = own_observable_.data();
   }
-  reachable_ =
-      world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
-  in_observable_ = reachable_->observable;
-  if (!in_area_.empty()) {
-    for (std::size_t i = 0; i < in_observable_.size(); ++i) in_observable_[i] &= in_area_[i];
-  }
-  for (const std::uint8_t o : in_observable_) observable_size_ += o;
   metrics_.reachable_area_m2 = static_cast<double>(observable_size_) * g.resolution * g.resolution;
   // The run's random generator (random selectors, sampled candidates): from the strategy's
   // seed parameter, if it has one, and the start pose, so that each start draws anew.

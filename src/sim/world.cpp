@@ -42,42 +42,69 @@ void distanceTransform1d(const double* f, int n, double* d, int* v, double* z) {
 
 }  // namespace
 
+namespace {
+
+// The squared distance transform of squaredDistanceTransform, written into 'out' (one float
+// per cell), with 'is_site(i)' telling the sites. The same values as the separable
+// Felzenszwalb-Huttenlocher transform over a grid padded by one border cell, in one float
+// per cell plus a row of scratch: the column pass is exact integer arithmetic (the distance
+// to the nearest site above or below, which is what the 1D envelope of 0/infinity inputs
+// gives), stored as the distance itself (below 2^24, exact in a float); the row pass runs
+// the same 1D envelope in doubles over the same values as the padded grid's rows.
+template <typename IsSite>
+void squaredDistanceTransformInto(int width, int height, IsSite is_site, bool border_is_site,
+                                  std::vector<float>& out) {
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const float none = std::numeric_limits<float>::infinity();
+  out.assign(n, none);
+  // Columns, upwards then downwards: the distance in cells to the nearest site of the column
+  // (the border one cell beyond the grid, if it is a site).
+  {
+    std::vector<float> run(static_cast<std::size_t>(width), border_is_site ? 0.0f : none);
+    for (int y = 0; y < height; ++y) {
+      float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+      for (int x = 0; x < width; ++x) {
+        run[x] = is_site(static_cast<std::size_t>(y) * width + x) ? 0.0f : run[x] + 1.0f;
+        row[x] = run[x];
+      }
+    }
+    std::fill(run.begin(), run.end(), border_is_site ? 0.0f : none);
+    for (int y = height - 1; y >= 0; --y) {
+      float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+      for (int x = 0; x < width; ++x) {
+        run[x] = row[x] == 0.0f ? 0.0f : run[x] + 1.0f;
+        row[x] = std::min(row[x], run[x]);
+      }
+    }
+  }
+  // Rows: the padded row is [border site] row [border site] when the border is a site.
+  const int pad = border_is_site ? 1 : 0;
+  const int w = width + 2 * pad;
+  const double big = 1e30;  // a column with no site, as the padded transform had it
+  std::vector<double> f(static_cast<std::size_t>(w)), d(static_cast<std::size_t>(w)),
+      z(static_cast<std::size_t>(w) + 1);
+  std::vector<int> v(static_cast<std::size_t>(w));
+  for (int y = 0; y < height; ++y) {
+    float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+    if (pad) f[0] = f[static_cast<std::size_t>(w) - 1] = 0.0;
+    for (int x = 0; x < width; ++x) {
+      const double c = row[x];
+      f[static_cast<std::size_t>(x + pad)] = c == static_cast<double>(none) ? big : c * c;
+    }
+    distanceTransform1d(f.data(), w, d.data(), v.data(), z.data());
+    for (int x = 0; x < width; ++x)
+      row[x] = static_cast<float>(d[static_cast<std::size_t>(x + pad)]);
+  }
+}
+
+}  // namespace
+
 std::vector<float> squaredDistanceTransform(int width, int height,
                                             const std::vector<std::uint8_t>& is_site,
                                             bool border_is_site) {
-  // Pad by one cell so the border can act as a site without special cases.
-  const int pad = border_is_site ? 1 : 0;
-  const int w = width + 2 * pad, h = height + 2 * pad;
-  const double big = 1e30;
-  std::vector<double> g(static_cast<std::size_t>(w) * h, big);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const int ix = x - pad, iy = y - pad;
-      const bool inside = ix >= 0 && iy >= 0 && ix < width && iy < height;
-      const bool site = inside ? is_site[static_cast<std::size_t>(iy) * width + ix] != 0 : true;
-      g[static_cast<std::size_t>(y) * w + x] = site ? 0.0 : big;
-    }
-  }
-  const int n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  for (int x = 0; x < w; ++x) {  // columns
-    for (int y = 0; y < h; ++y) f[y] = g[static_cast<std::size_t>(y) * w + x];
-    distanceTransform1d(f.data(), h, d.data(), v.data(), z.data());
-    for (int y = 0; y < h; ++y) g[static_cast<std::size_t>(y) * w + x] = d[y];
-  }
-  for (int y = 0; y < h; ++y) {  // rows
-    double* row = &g[static_cast<std::size_t>(y) * w];
-    std::copy(row, row + w, f.begin());
-    distanceTransform1d(f.data(), w, d.data(), v.data(), z.data());
-    std::copy(d.begin(), d.begin() + w, row);
-  }
-  std::vector<float> out(static_cast<std::size_t>(width) * height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x)
-      out[static_cast<std::size_t>(y) * width + x] =
-          (float)g[static_cast<std::size_t>(y + pad) * w + x + pad];
-  }
+  std::vector<float> out;
+  squaredDistanceTransformInto(
+      width, height, [&](std::size_t i) { return is_site[i] != 0; }, border_is_site, out);
   return out;
 }
 
@@ -89,42 +116,60 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   world->name = std::move(name);
   world->source = std::move(source);
   const GridGeometry& g = truth.geometry();
-  world->component = Grid<std::int32_t>(g, -1);
-  // 4-connected labelling: a diagonal between two wall cells is not a way through.
-  std::vector<std::uint32_t> stack;
-  std::int32_t label = 0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (truth[i] != CellState::Free || world->component[i] != -1) continue;
-    std::size_t count = 0;
-    stack.push_back(static_cast<std::uint32_t>(i));
-    world->component[i] = label;
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      ++count;
-      const int x = static_cast<int>(c % static_cast<std::uint32_t>(g.width));
-      const int y = static_cast<int>(c / static_cast<std::uint32_t>(g.width));
-      const Cell nbr[4] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
-      for (const Cell& n : nbr) {
-        if (!g.contains(n)) continue;
-        const std::size_t j = g.index(n);
-        if (truth[j] == CellState::Free && world->component[j] == -1) {
-          world->component[j] = label;
-          stack.push_back(static_cast<std::uint32_t>(j));
-        }
-      }
-    }
-    world->component_size.push_back(count);
-    ++label;
-  }
-  std::vector<std::uint8_t> site(truth.size());
-  for (std::size_t i = 0; i < truth.size(); ++i) site[i] = truth[i] == CellState::Occupied;
-  const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, site, true);
-  world->clearance = Grid<float>(g, 0.0f);
-  for (std::size_t i = 0; i < d2.size(); ++i)
-    world->clearance[i] = static_cast<float>(std::sqrt(d2[i]) * g.resolution);
+  // The clearance in place of the squared distances: sqrt of the float, then metres, as a
+  // float (the values every earlier version stored).
+  std::vector<float> d2;
+  squaredDistanceTransformInto(
+      g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
+  for (float& c : d2) c = static_cast<float>(std::sqrt(c) * g.resolution);
+  world->clearance = Grid<float>(g, std::move(d2));
   world->truth = std::move(truth);
   return world;
+}
+
+std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
+  const GridGeometry& g = truth.geometry();
+  if (!g.contains(cell) || truth.at(cell) != CellState::Free) return nullptr;
+  const std::size_t ci = g.index(cell);
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  for (const auto& c : components_) {
+    if (c->mask[ci]) return c;
+  }
+  auto c = std::make_shared<FreeComponent>();
+  c->mask.assign(truth.size(), 0);
+  // 4-connected: a diagonal between two wall cells is not a way through. Filled by rows:
+  // each popped seed fills its whole run of free cells and seeds the rows above and below.
+  std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(ci)};
+  c->mask[ci] = 1;
+  std::size_t count = 0;
+  const auto w = static_cast<std::size_t>(g.width);
+  auto fresh = [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; };
+  while (!stack.empty()) {
+    const std::size_t s = stack.back();
+    stack.pop_back();
+    const std::size_t row = s - s % w;
+    std::size_t x0 = s - row, x1 = x0;
+    while (x0 > 0 && fresh(row + x0 - 1)) c->mask[row + --x0] = 1;
+    while (x1 + 1 < w && fresh(row + x1 + 1)) c->mask[row + ++x1] = 1;
+    count += x1 - x0 + 1;
+    for (const std::size_t other : {row - w, row + w}) {
+      if ((other == row - w && row == 0) || (other == row + w && row + w >= truth.size())) continue;
+      bool in_span = false;  // one seed per span of fresh cells; it fills the span
+      for (std::size_t x = x0; x <= x1; ++x) {
+        if (!fresh(other + x)) {
+          in_span = false;
+          continue;
+        }
+        if (in_span) continue;
+        in_span = true;
+        c->mask[other + x] = 1;
+        stack.push_back(static_cast<std::uint32_t>(other + x));
+      }
+    }
+  }
+  c->size = count;
+  components_.push_back(c);
+  return c;
 }
 
 bool World::discSurelyClear(Vec2 center, double radius_m) const {

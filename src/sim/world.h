@@ -12,18 +12,23 @@
 
 namespace exsim {
 
+/// One 4-connected component of the truth's free cells.
+struct FreeComponent {
+  /// 1 on the component's cells.
+  std::vector<std::uint8_t> mask;
+  /// Its number of cells.
+  std::size_t size = 0;
+};
+
 /// A ground-truth map prepared once for many runs (shared read-only across threads):
-/// free-space components and the clearance of every cell.
+/// the clearance of every cell; free-space components, start candidates and reachable areas
+/// on demand, each computed once and shared.
 struct World {
   /// Map name as given by the user (bundled name or file stem).
   std::string name;
   /// Where it came from.
   std::string source;
   TruthMap truth;
-  /// 4-connected free-space component label per cell, -1 for occupied.
-  Grid<std::int32_t> component;
-  /// Cells per component label.
-  std::vector<std::size_t> component_size;
   /// The map's own resolution, before map.resolution_m changed it. [Units: m]
   double native_resolution_m = 0.0;
   /// Distance from each cell centre to the nearest occupied cell centre (or the border). [Units: m]
@@ -32,6 +37,7 @@ struct World {
  private:
   mutable std::mutex cache_mutex_;
   mutable std::map<double, std::vector<std::uint32_t>> candidates_;
+  mutable std::vector<std::shared_ptr<const FreeComponent>> components_;
   mutable std::vector<std::shared_ptr<const ReachableObservable>> reachable_;
 
  public:
@@ -39,6 +45,11 @@ struct World {
   /// outside the grid (the contact test's rule), judged from the clearance of the centre's
   /// cell alone; false says nothing. [Units: m]
   bool discSurelyClear(Vec2 center, double radius_m) const;
+
+  /// The 4-connected free-space component holding 'cell' (a diagonal between two wall cells
+  /// is no way through), computed once per component and shared (thread-safe); null if the
+  /// cell is outside the grid or not free.
+  std::shared_ptr<const FreeComponent> cachedComponent(Cell cell) const;
 
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
   const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
@@ -48,7 +59,7 @@ struct World {
   std::shared_ptr<const ReachableObservable> cachedReachable(Cell start, double cspace_radius_m,
                                                              double max_range_m) const;
 
-  /// Builds the components and the clearance of 'truth'; 'native_resolution_m' (0: the
+  /// Builds the clearance of 'truth'; 'native_resolution_m' (0: the
   /// truth's) is the map's own resolution.
   static std::shared_ptr<const World> prepare(std::string name, std::string source, TruthMap truth,
                                               double native_resolution_m = 0.0);

@@ -48,12 +48,48 @@ TEST(World, ComponentsAreFourConnected) {
   for (int y = 0; y < 10; ++y) t.at({5, y}) = CellState::Occupied;
   t.at({5, 4}) = CellState::Free;  // a real 4-connected gap joins them
   auto w1 = World::prepare("t", "test", t);
-  EXPECT_EQ(w1->component_size.size(), 1u);
+  EXPECT_EQ(w1->cachedComponent({1, 1})->size, 8u * (4u + 3u) + 1u);
+  EXPECT_EQ(w1->cachedComponent({1, 1}), w1->cachedComponent({7, 7}));  // shared
   t.at({5, 4}) = CellState::Occupied;
   auto w2 = World::prepare("t", "test", t);
-  ASSERT_EQ(w2->component_size.size(), 2u);
   // Inner columns 1..4 and 6..8 of rows 1..8.
-  EXPECT_EQ(w2->component_size[0] + w2->component_size[1], 8u * (4u + 3u));
+  const auto left = w2->cachedComponent({1, 1}), right = w2->cachedComponent({7, 7});
+  ASSERT_NE(left, right);
+  EXPECT_EQ(left->size, 8u * 4u);
+  EXPECT_EQ(right->size, 8u * 3u);
+  EXPECT_TRUE(left->mask[t.geometry().index({4, 8})]);
+  EXPECT_FALSE(left->mask[t.geometry().index({6, 1})]);
+  EXPECT_EQ(w2->cachedComponent({5, 4}), nullptr);  // occupied
+}
+
+TEST(World, ComponentsMatchACellByCellFlood) {
+  std::mt19937_64 rng(11);
+  TruthMap t = exsim_test::walledRoom(60, 40, 0.05);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (rng() % 3 == 0) t[i] = CellState::Occupied;
+  auto w = World::prepare("t", "test", t);
+  const GridGeometry& g = t.geometry();
+  for (std::size_t s = 0; s < t.size(); s += 7) {
+    if (t[s] != CellState::Free) continue;
+    std::vector<std::uint8_t> seen(t.size(), 0);
+    std::vector<Cell> stack{g.cellAt(s)};
+    seen[s] = 1;
+    std::size_t n = 0;
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      ++n;
+      for (const Cell d :
+           {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
+        if (!g.contains(d) || t.at(d) != CellState::Free || seen[g.index(d)]) continue;
+        seen[g.index(d)] = 1;
+        stack.push_back(d);
+      }
+    }
+    const auto comp = w->cachedComponent(g.cellAt(s));
+    ASSERT_EQ(comp->size, n);
+    ASSERT_EQ(comp->mask, seen);
+  }
 }
 
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
