@@ -542,7 +542,7 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
   ReachableObservable ro_local;
   const ReachableObservable* ro = nullptr;
   if (k <= 1) {
-    ro_shared = world.cachedReachable(start_fine, radius, range_m);
+    ro_shared = world.cachedReachable(start_fine, radius, range_m, /*with_witness=*/true);
     ro = ro_shared.get();
   } else {
     coarse = coarsen(world.truth, k);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -160,33 +161,96 @@ std::vector<std::uint8_t> reachableComponent(const TruthMap& truth, Cell start,
   return componentOf(truth, start, cspace_radius_m, nullptr);
 }
 
+namespace {
+
+// Remembers, per cell, the witness whose line of sight to it was tried last (and failed, or
+// the cell would be observable), so that the growth does not trace the same line again.
+// Direct-mapped and lossy: a cell whose entry was taken by another is traced again, which
+// gives the same answer, so the memo only saves work; it costs a fixed few MB instead of
+// 4 bytes a cell.
+class TriedMemo {
+ public:
+  explicit TriedMemo(std::size_t cells) {
+    std::size_t n = 1024;
+    while (n < cells / 8 && n < (std::size_t{1} << 20)) n <<= 1;
+    slots_.assign(n, Slot{ReachableObservable::kNone, ReachableObservable::kNone});
+    mask_ = n - 1;
+  }
+  // True if the line from 'w' to 'j' was tried already; else records that it is now.
+  bool testAndSet(std::uint32_t j, std::uint32_t w) {
+    Slot& s = slots_[(j * 0x9E3779B1u >> 7) & mask_];
+    if (s.cell == j && s.witness == w) return true;
+    s = {j, w};
+    return false;
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t cell, witness;
+  };
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+// A cell (its coordinates and index) with the cell of R that the growth carries to it.
+struct Carried {
+  int x, y;
+  std::uint32_t index, source;
+};
+
+// One bit per cell.
+class BitPlane {
+ public:
+  explicit BitPlane(std::size_t n) : words_((n + 63) / 64, 0) {}
+  bool get(std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
+  void set(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
+}  // namespace
+
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<float>* clearance) {
-  ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
+                                               const Grid<float>* clearance, bool keep_witness) {
+  ReachableObservable r;
+  r.cspace_radius_m = cspace_radius_m;
+  r.max_range_m = max_range_m;
   const GridGeometry& g = truth.geometry();
   r.reachable = componentOf(truth, start, cspace_radius_m, clearance);
+  r.observable = r.reachable;  // R is part of it
+  if (keep_witness) r.witness.assign(truth.size(), ReachableObservable::kNone);
   const double range = max_range_m / g.resolution;
   bool any = false;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (!r.reachable[i]) continue;
     any = true;
-    r.observable[i] = 1;
-    r.witness[i] = static_cast<std::uint32_t>(i);
+    if (keep_witness) r.witness[i] = static_cast<std::uint32_t>(i);
   }
   if (!any) {
     finish(truth, r);
     return r;
   }
+  const int w = g.width, h = g.height;
+  // The cells accepted outside R, each with its witness, first in first out; a deque frees
+  // the entries taken as it goes.
+  struct Accepted {
+    std::uint32_t index, witness;
+  };
+  std::deque<Accepted> queue;
+  auto accept = [&](std::size_t j, std::uint32_t wit) {
+    r.observable[j] = 1;
+    if (keep_witness) r.witness[j] = wit;
+    queue.push_back({static_cast<std::uint32_t>(j), wit});
+  };
   // 1. Every free cell outside R is tried from a near cell of R: the one a breadth-first
   //    growth from R (8-connected, over free cells) carries to it. Along a wall that is about
   //    the foot of the perpendicular, which sees it. A cell any line of sight reaches is
   //    8-connected to R by that line's cells, so the growth reaches it.
-  std::vector<std::uint32_t> queue;
   {
-    std::vector<std::uint32_t> source(truth.size(), ReachableObservable::kNone);
-    std::vector<std::uint32_t> layer, next;
-    const int w = g.width, h = g.height;
+    BitPlane visited(truth.size());  // R and the cells the growth has carried a source to
+    std::vector<Carried> layer, next;
     auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
     // The seeds: R's cells with an 8-neighbour outside R.
     for (int y = 0; y < h; ++y) {
@@ -196,12 +260,13 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
       for (int x = 0; x < w; ++x) {
         if (!row[x]) continue;
         const std::size_t i = static_cast<std::size_t>(y) * w + x;
-        source[i] = static_cast<std::uint32_t>(i);
+        visited.set(i);
         const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
         bool edge = false;
         for (int xx = x0; xx <= x1 && !edge; ++xx)
           edge = !row[xx] || (up && !up[xx]) || (down && !down[xx]);
-        if (edge) layer.push_back(static_cast<std::uint32_t>(i));
+        if (edge)
+          layer.push_back({x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i)});
       }
     }
     // The band outside R is about the C-space radius deep; deeper cells (behind openings) are
@@ -209,22 +274,17 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     const int depth = static_cast<int>(std::ceil(2.0 * cspace_radius_m / g.resolution)) + 2;
     for (int d = 0; d < depth && !layer.empty(); ++d) {
       next.clear();
-      for (const std::uint32_t c : layer) {
-        const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
-        const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      for (const Carried& c : layer) {
+        const Cell sc = g.cellAt(c.source);
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = cx + dx, ny = cy + dy;
+            const int nx = c.x + dx, ny = c.y + dy;
             if (!inside(nx, ny)) continue;
             const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
-            if (source[j] != ReachableObservable::kNone || truth[j] != CellState::Free) continue;
-            source[j] = source[c];
-            next.push_back(static_cast<std::uint32_t>(j));
-            if (lineOfSight(truth, g.cellAt(source[c]), {nx, ny}, range)) {
-              r.observable[j] = 1;
-              r.witness[j] = source[c];
-              queue.push_back(static_cast<std::uint32_t>(j));
-            }
+            if (visited.get(j) || truth[j] != CellState::Free) continue;
+            visited.set(j);
+            next.push_back({nx, ny, static_cast<std::uint32_t>(j), c.source});
+            if (lineOfSight(truth, sc, {nx, ny}, range)) accept(j, c.source);
           }
         }
       }
@@ -235,14 +295,9 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   //    to a cell c seen from w is tried from w (once per distinct w), then from the first cell
   //    of R met going from n through c and on (once per direction): through an opening this
   //    finds the viewpoints at the edge of the cone, which the nearest cells of R are not.
-  std::vector<std::uint32_t> tried(truth.size(), ReachableObservable::kNone);
-  std::vector<std::uint8_t> tried_dirs(truth.size(), 0);
+  TriedMemo tried(truth.size());
+  BitPlane tried_dirs(truth.size());
   const int far = static_cast<int>(std::ceil(range)) + 1;
-  auto accept = [&](std::size_t j, std::uint32_t w) {
-    r.observable[j] = 1;
-    r.witness[j] = w;
-    queue.push_back(static_cast<std::uint32_t>(j));
-  };
   // The 32 primitive steps (gcd 1) of at most 3 cells per axis, by angle.
   std::vector<std::pair<int, int>> dirs;
   for (int dy = -3; dy <= 3; ++dy)
@@ -274,11 +329,12 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     }
     return ReachableObservable::kNone;
   };
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t c = queue[head];
-    const std::uint32_t w = r.witness[c];
-    const Cell cc = g.cellAt(c);
-    const Cell wc = g.cellAt(w);
+  while (!queue.empty()) {
+    const Accepted c = queue.front();
+    queue.pop_front();
+    const std::uint32_t wit = c.witness;
+    const Cell cc = g.cellAt(c.index);
+    const Cell wc = g.cellAt(wit);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
@@ -286,17 +342,16 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         if (!g.contains(n)) continue;
         const std::size_t j = g.index(n);
         if (r.observable[j] || truth[j] != CellState::Free) continue;
-        if (tried[j] != w) {
-          tried[j] = w;
+        if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
           if (lineOfSight(truth, wc, n, range)) {
-            accept(j, w);
+            accept(j, wit);
             continue;
           }
         }
         // Then, once per cell, walks from n to the first cell of R in 24 directions (the
         // primitive steps up to 3 cells), the one through c first.
-        if (tried_dirs[j]) continue;
-        tried_dirs[j] = 1;
+        if (tried_dirs.get(j)) continue;
+        tried_dirs.set(j);
         const std::uint32_t found = walkToReachable(n, -dx, -dy);
         if (found != ReachableObservable::kNone) accept(j, found);
       }

@@ -25,7 +25,8 @@ struct ReachableObservable {
   std::vector<std::uint8_t> reachable;
   /// 1 on the reachable observable cells (R is part of it).
   std::vector<std::uint8_t> observable;
-  /// Per observable cell, a cell of R that sees it (itself on R); kNone elsewhere.
+  /// Per observable cell, a cell of R that sees it (itself on R); kNone elsewhere. Empty
+  /// when computed without witnesses (runs need none: 4 bytes a cell).
   std::vector<std::uint32_t> witness;
   std::size_t reachable_cells = 0;
   std::size_t observable_cells = 0;
@@ -44,10 +45,12 @@ bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells);
 
 /// The reachable component of 'start' and what it sees (above). Empty (no cell) when no cell
 /// within twice the radius of the start is in C-space. 'clearance' (World::clearance of
-/// 'truth', optional) saves a distance transform.
+/// 'truth', optional) saves a distance transform; 'keep_witness' false leaves 'witness'
+/// empty (the rest is the same).
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<float>* clearance = nullptr);
+                                               const Grid<float>* clearance = nullptr,
+                                               bool keep_witness = true);
 
 /// The same by brute force (every cell of R against every free cell in range): for tests on
 /// small maps only.

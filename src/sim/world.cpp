@@ -193,19 +193,27 @@ const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) 
 
 std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
                                                                   double cspace_radius_m,
-                                                                  double max_range_m) const {
+                                                                  double max_range_m,
+                                                                  bool with_witness) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   const GridGeometry& g = truth.geometry();
   const std::size_t si = g.contains(start) ? g.index(start) : 0;
-  for (const auto& r : reachable_) {
+  std::shared_ptr<const ReachableObservable>* slot = nullptr;
+  for (auto& r : reachable_) {
     if (r->cspace_radius_m == cspace_radius_m && r->max_range_m == max_range_m &&
-        g.contains(start) && r->reachable[si])
-      return r;
+        g.contains(start) && r->reachable[si]) {
+      if (!with_witness || !r->witness.empty()) return r;
+      slot = &r;  // the same sets, now with witnesses: replaces the entry
+      break;
+    }
   }
-  auto r = std::make_shared<const ReachableObservable>(
-      computeReachableObservable(truth, start, cspace_radius_m, max_range_m, &clearance));
+  auto r = std::make_shared<const ReachableObservable>(computeReachableObservable(
+      truth, start, cspace_radius_m, max_range_m, &clearance, with_witness));
   // A start off C-space gets its own entry (its component may be found from another start).
-  reachable_.push_back(r);
+  if (slot)
+    *slot = r;
+  else
+    reachable_.push_back(r);
   return r;
 }
 

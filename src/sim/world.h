@@ -56,8 +56,10 @@ struct World {
 
   /// computeReachableObservable for the reachable component holding 'start': computed once
   /// per (radius, range, component) and shared by every run on this world (thread-safe).
+  /// Without 'with_witness' the witnesses may be left out (a run needs none).
   std::shared_ptr<const ReachableObservable> cachedReachable(Cell start, double cspace_radius_m,
-                                                             double max_range_m) const;
+                                                             double max_range_m,
+                                                             bool with_witness = false) const;
 
   /// Builds the clearance of 'truth'; 'native_resolution_m' (0: the
   /// truth's) is the map's own resolution.

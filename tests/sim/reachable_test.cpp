@@ -142,6 +142,19 @@ TEST(Reachable, WorldCachesPerComponent) {
   EXPECT_NE(a.get(), c.get());
 }
 
+TEST(Reachable, WitnessesAreLeftOutOnlyWhenNotAskedFor) {
+  const auto w = World::prepare("t", "test", twoRooms(40, 40, 50, 30, 0.05));
+  const auto a = w->cachedReachable({20, 25}, 0.4, 30.0);
+  EXPECT_TRUE(a->witness.empty());  // a run's entry: no witnesses
+  const auto b = w->cachedReachable({20, 25}, 0.4, 30.0, /*with_witness=*/true);
+  ASSERT_EQ(b->witness.size(), w->truth.size());
+  EXPECT_EQ(a->reachable, b->reachable);
+  EXPECT_EQ(a->observable, b->observable);
+  EXPECT_EQ(w->cachedReachable({60, 25}, 0.4, 30.0).get(), b.get());  // replaced the entry
+  const auto full = computeReachableObservable(w->truth, {20, 25}, 0.4, 30.0, &w->clearance);
+  EXPECT_EQ(full.witness, b->witness);
+}
+
 // T50/T90/T99 are met in order, never before the coverage reaches them, and are null when the
 // run ends first.
 TEST(Reachable, CoverageLevelsAreMonotoneAndNullWhenNeverReached) {
