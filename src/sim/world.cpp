@@ -1,6 +1,7 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -183,7 +184,7 @@ bool World::discSurelyClear(Vec2 center, double radius_m) const {
   return clearance.at(c) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
 }
 
-const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) const {
+const CellSet& World::cachedStartCandidates(double radius_m) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   auto it = candidates_.find(radius_m);
   if (it == candidates_.end())
@@ -217,18 +218,57 @@ std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
   return r;
 }
 
-std::vector<std::uint32_t> startCandidates(const World& world, double radius_m) {
+CellSet::CellSet(std::size_t cells) : cells_(cells), words_((cells + 63) / 64, 0) {}
+
+void CellSet::finish() {
+  before_.assign((words_.size() + kWordsPerCount - 1) / kWordsPerCount, 0);
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < words_.size(); ++k) {
+    if (k % kWordsPerCount == 0) before_[k / kWordsPerCount] = static_cast<std::uint32_t>(n);
+    n += static_cast<std::size_t>(std::popcount(words_[k]));
+  }
+  size_ = n;
+}
+
+std::uint32_t CellSet::operator[](std::size_t k) const {
+  // The last group with fewer than k + 1 cells before it holds the k-th.
+  const auto it = std::upper_bound(before_.begin(), before_.end(), static_cast<std::uint32_t>(k));
+  std::size_t word = static_cast<std::size_t>(it - before_.begin() - 1) * kWordsPerCount;
+  std::size_t left = k - before_[word / kWordsPerCount];
+  for (;; ++word) {
+    const auto c = static_cast<std::size_t>(std::popcount(words_[word]));
+    if (left < c) break;
+    left -= c;
+  }
+  std::uint64_t bits = words_[word];
+  for (; left > 0; --left) bits &= bits - 1;  // drops the lowest set bits
+  return static_cast<std::uint32_t>(word * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+}
+
+void CellSet::Iterator::skip() {
+  while (i_ < set_->cells_) {
+    const std::uint64_t rest = set_->words_[i_ >> 6] >> (i_ & 63);
+    if (rest != 0) {
+      i_ += static_cast<std::size_t>(std::countr_zero(rest));
+      return;
+    }
+    i_ = (i_ | 63) + 1;
+  }
+  i_ = set_->cells_;
+}
+
+CellSet startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
-  std::vector<std::int32_t> region(world.truth.size(), -1);
-  std::vector<std::size_t> sizes;
-  std::vector<std::uint32_t> stack;
+  const std::size_t n = world.truth.size();
   auto ok = [&](std::size_t i) { return world.clearance[i] > radius_m; };
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    if (!ok(i) || region[i] != -1) continue;
-    const auto label = static_cast<std::int32_t>(sizes.size());
+  // The 8-connected regions of the cells that pass, by flood fill. The first pass only
+  // measures them (a bit per cell marks the cells met) and keeps the first largest, by its
+  // first cell; the second fills that one again into the result.
+  std::vector<std::uint32_t> stack;
+  auto flood = [&](std::size_t seed, CellSet& mark) {
     std::size_t count = 0;
-    region[i] = label;
-    stack.push_back(static_cast<std::uint32_t>(i));
+    mark.insert(seed);
+    stack.push_back(static_cast<std::uint32_t>(seed));
     while (!stack.empty()) {
       const std::uint32_t c = stack.back();
       stack.pop_back();
@@ -236,31 +276,37 @@ std::vector<std::uint32_t> startCandidates(const World& world, double radius_m) 
       const Cell cc = g.cellAt(c);
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
-          const Cell n{cc.x + dx, cc.y + dy};
-          if ((dx == 0 && dy == 0) || !g.contains(n)) continue;
-          const std::size_t j = g.index(n);
-          if (region[j] == -1 && ok(j)) {
-            region[j] = label;
+          const Cell nb{cc.x + dx, cc.y + dy};
+          if ((dx == 0 && dy == 0) || !g.contains(nb)) continue;
+          const std::size_t j = g.index(nb);
+          if (!mark.contains(j) && ok(j)) {
+            mark.insert(j);
             stack.push_back(static_cast<std::uint32_t>(j));
           }
         }
       }
     }
-    sizes.push_back(count);
+    return count;
+  };
+  std::size_t best_size = 0, best_seed = 0;
+  {
+    CellSet seen(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!ok(i) || seen.contains(i)) continue;
+      const std::size_t count = flood(i, seen);
+      if (count > best_size) {
+        best_size = count;
+        best_seed = i;
+      }
+    }
   }
-  std::vector<std::uint32_t> out;
-  if (sizes.empty()) return out;
-  const auto best =
-      static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  out.reserve(sizes[static_cast<std::size_t>(best)]);
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    if (region[i] == best) out.push_back(static_cast<std::uint32_t>(i));
-  }
+  CellSet out(n);
+  if (best_size > 0) flood(best_seed, out);
+  out.finish();
   return out;
 }
 
-Pose2 drawStart(const World& world, const std::vector<std::uint32_t>& candidates,
-                std::uint64_t seed) {
+Pose2 drawStart(const World& world, const CellSet& candidates, std::uint64_t seed) {
   if (candidates.empty()) {
     throw InputError("map '" + world.name +
                      "': no free cell has room for the robot, cannot place a start");

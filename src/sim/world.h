@@ -12,6 +12,62 @@
 
 namespace exsim {
 
+/// A set of cells in ascending order, one bit per cell of the grid (the start candidates: a
+/// vector of 32-bit indices would take 4 bytes for each of a large share of the cells), with
+/// the k-th cell found through a count per 512 cells.
+class CellSet {
+ public:
+  CellSet() = default;
+  /// An empty set over a grid of 'cells' cells.
+  explicit CellSet(std::size_t cells);
+  /// Adds cell 'i'; the k-th cell and the size are valid after finish().
+  void insert(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  /// Counts the cells (call once, after the last insert()).
+  void finish();
+  bool contains(std::size_t i) const {
+    return i < cells_ && ((words_[i >> 6] >> (i & 63)) & 1u) != 0;
+  }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  /// The k-th smallest cell (k < size()).
+  std::uint32_t operator[](std::size_t k) const;
+
+  /// Iterates the cells in ascending order.
+  class Iterator {
+   public:
+    using value_type = std::uint32_t;
+    using difference_type = std::ptrdiff_t;
+    Iterator() = default;
+    Iterator(const CellSet* set, std::size_t i) : set_(set), i_(i) { skip(); }
+    std::uint32_t operator*() const { return static_cast<std::uint32_t>(i_); }
+    Iterator& operator++() {
+      ++i_;
+      skip();
+      return *this;
+    }
+    Iterator operator++(int) {
+      Iterator t = *this;
+      ++*this;
+      return t;
+    }
+    bool operator==(const Iterator& o) const { return i_ == o.i_; }
+
+   private:
+    void skip();
+    const CellSet* set_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  Iterator begin() const { return {this, 0}; }
+  Iterator end() const { return {this, cells_}; }
+
+ private:
+  static constexpr int kWordsPerCount = 8;
+  std::size_t cells_ = 0, size_ = 0;
+  std::vector<std::uint64_t> words_;
+  // Cells in the words before each group of kWordsPerCount words.
+  std::vector<std::uint32_t> before_;
+};
+
 /// One 4-connected component of the truth's free cells.
 struct FreeComponent {
   /// 1 on the component's cells.
@@ -36,7 +92,7 @@ struct World {
 
  private:
   mutable std::mutex cache_mutex_;
-  mutable std::map<double, std::vector<std::uint32_t>> candidates_;
+  mutable std::map<double, CellSet> candidates_;
   mutable std::vector<std::shared_ptr<const FreeComponent>> components_;
   mutable std::vector<std::shared_ptr<const ReachableObservable>> reachable_;
 
@@ -52,7 +108,7 @@ struct World {
   std::shared_ptr<const FreeComponent> cachedComponent(Cell cell) const;
 
   /// startCandidates(*this, radius_m), computed once per radius and shared (thread-safe).
-  const std::vector<std::uint32_t>& cachedStartCandidates(double radius_m) const;
+  const CellSet& cachedStartCandidates(double radius_m) const;
 
   /// computeReachableObservable for the reachable component holding 'start': computed once
   /// per (radius, range, component) and shared by every run on this world (thread-safe).
@@ -69,12 +125,11 @@ struct World {
 
 /// Cells that a robot of 'radius_m' may start on: free, clearance above the radius, in the
 /// largest such 8-connected region (so the robot never starts in a nook it cannot leave).
-std::vector<std::uint32_t> startCandidates(const World& world, double radius_m);
+CellSet startCandidates(const World& world, double radius_m);
 
 /// A start pose drawn uniformly from 'candidates' with a uniform heading, from 'seed' alone
 /// (bit-exact on every platform); throws InputError if there is no candidate.
-Pose2 drawStart(const World& world, const std::vector<std::uint32_t>& candidates,
-                std::uint64_t seed);
+Pose2 drawStart(const World& world, const CellSet& candidates, std::uint64_t seed);
 
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher) to the cells where
 /// 'is_site' is true, in cells squared; cells outside the grid are sites if 'border_is_site'.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -129,6 +130,26 @@ TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
   EXPECT_NE(a, c);
   EXPECT_GT(a.theta, -M_PI);
   EXPECT_LE(a.theta, M_PI);
+}
+
+TEST(StartPoses, CellSetFindsTheKthCell) {
+  std::mt19937_64 rng(5);
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{63}, std::size_t{512}, std::size_t{1000}, std::size_t{5000}}) {
+    CellSet set(n);
+    std::vector<std::uint32_t> cells;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (rng() % 3 != 0) continue;
+      set.insert(i);
+      cells.push_back(static_cast<std::uint32_t>(i));
+    }
+    set.finish();
+    ASSERT_EQ(set.size(), cells.size());
+    EXPECT_EQ(std::vector<std::uint32_t>(set.begin(), set.end()), cells);
+    for (std::size_t k = 0; k < cells.size(); ++k) ASSERT_EQ(set[k], cells[k]) << n << " " << k;
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(set.contains(i), std::binary_search(cells.begin(), cells.end(), i));
+  }
 }
 
 TEST(StartPoses, LargestRegionOnly) {
