@@ -49,16 +49,17 @@ bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells) 
 namespace {
 
 // 1 where the knowledge map's rule holds on the truth: free, and no occupied centre within
-// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance' (the world's:
-// metres to the nearest occupied centre or the border, the border counting as a site) when
-// given, else by a distance transform.
+// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance2' (the
+// world's: squared cells to the nearest occupied centre or the border, the border counting
+// as a site, saturated at World::kClearance2Max) when given and the radius is below
+// saturation, else by a distance transform.
 std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius_m,
-                                     const Grid<float>* clearance) {
+                                     const Grid<std::uint16_t>* clearance2) {
   const GridGeometry& g = truth.geometry();
   const double rc = cspace_radius_m / g.resolution;
   const auto r2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
   std::vector<std::uint8_t> mask(truth.size(), 0);
-  if (!clearance) {
+  if (!clearance2 || r2 >= World::kClearance2Max) {
     std::vector<std::uint8_t> occ(truth.size());
     for (std::size_t i = 0; i < truth.size(); ++i) occ[i] = truth[i] == CellState::Occupied;
     const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, occ, false);
@@ -71,10 +72,9 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
     for (int x = 0; x < g.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * g.width + x;
       if (truth[i] != CellState::Free) continue;
-      // The squared distance in cells is an integer: exact from the float where it matters
-      // (near r2; beyond 2000 cells the test is plainly true).
-      const double c = (*clearance)[i] / g.resolution;
-      const auto d2 = static_cast<std::int64_t>(std::llround(std::min(c * c, 4e12)));
+      // Saturation (at more than r2) changes no outcome below: a saturated d2 is > r2, and
+      // so is every d2 it stands for, whichever branch each takes.
+      const std::int64_t d2 = (*clearance2)[i];
       const std::int64_t bx = std::min(x + 1, g.width - x), by = std::min(y + 1, g.height - y);
       const std::int64_t border2 = std::min(bx * bx, by * by);
       if (d2 < border2) {  // the nearest site is an occupied cell: d2 is the rule's distance
@@ -103,11 +103,11 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
 }
 
 std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m,
-                                      const Grid<float>* clearance) {
+                                      const Grid<std::uint16_t>* clearance2) {
   const GridGeometry& g = truth.geometry();
   std::vector<std::uint8_t> out(truth.size(), 0);
   if (!g.contains(start)) return out;
-  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance);
+  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance2);
   const double rc = cspace_radius_m / g.resolution;
   const int w = g.width, h = g.height;
   auto in = [&](int x, int y) {
@@ -213,12 +213,13 @@ class BitPlane {
 
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<float>* clearance, bool keep_witness) {
+                                               const Grid<std::uint16_t>* clearance2,
+                                               bool keep_witness) {
   ReachableObservable r;
   r.cspace_radius_m = cspace_radius_m;
   r.max_range_m = max_range_m;
   const GridGeometry& g = truth.geometry();
-  r.reachable = componentOf(truth, start, cspace_radius_m, clearance);
+  r.reachable = componentOf(truth, start, cspace_radius_m, clearance2);
   r.observable = r.reachable;  // R is part of it
   if (keep_witness) r.witness.assign(truth.size(), ReachableObservable::kNone);
   const double range = max_range_m / g.resolution;

@@ -286,7 +286,7 @@ std::string Simulation::diagnoseStuck() {
   if (planStart().x < 0) {
     // How much room the truth gives the robot here, by its clearance (the truth is known to
     // the simulation, not to the robot): the C-space needs more than the body.
-    const double clearance = g.contains(robot) ? world_->clearance.at(robot) : 0.0;
+    const double clearance = g.contains(robot) ? world_->exactClearanceM(robot) : 0.0;
     const double reach_m = startSearchRadiusCells(knowledge_, config_.search) * g.resolution;
     return fmt("the robot is outside the C-space: no known free cell within %.2f m keeps "
                "%.2f m from every known obstacle",

@@ -117,13 +117,15 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   world->name = std::move(name);
   world->source = std::move(source);
   const GridGeometry& g = truth.geometry();
-  // The clearance in place of the squared distances: sqrt of the float, then metres, as a
-  // float (the values every earlier version stored).
+  // The squared distances are whole numbers, exact in the float below 2^24.
   std::vector<float> d2;
   squaredDistanceTransformInto(
       g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
-  for (float& c : d2) c = static_cast<float>(std::sqrt(c) * g.resolution);
-  world->clearance = Grid<float>(g, std::move(d2));
+  std::vector<std::uint16_t> c2(d2.size());
+  for (std::size_t i = 0; i < d2.size(); ++i)
+    c2[i] = static_cast<std::uint16_t>(std::min(d2[i], static_cast<float>(kClearance2Max)));
+  d2 = {};
+  world->clearance2 = Grid<std::uint16_t>(g, std::move(c2));
   world->truth = std::move(truth);
   return world;
 }
@@ -181,7 +183,27 @@ bool World::discSurelyClear(Vec2 center, double radius_m) const {
   // (or one beyond the border) within res / sqrt 2 of that cell's centre: with clearance -
   // sqrt 2 res >= radius, no such square comes nearer than the radius, and an overlap needs
   // strictly nearer. The float clearance is trusted to 1 um.
-  return clearance.at(c) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
+  // A saturated clearance is a lower bound: false then says nothing, as it may anyway.
+  return clearanceM(g.index(c)) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
+}
+
+float World::exactClearanceM(Cell cell) const {
+  const GridGeometry& g = truth.geometry();
+  const std::uint16_t s = clearance2.at(cell);
+  if (s < kClearance2Max) return clearanceFromSquared(s);
+  // The nearest site: a cell just beyond the border, or an occupied cell within that.
+  const std::int64_t bx = std::min(cell.x + 1, g.width - cell.x);
+  const std::int64_t by = std::min(cell.y + 1, g.height - cell.y);
+  std::int64_t best = std::min(bx * bx, by * by);
+  const auto reach = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(best))));
+  for (int y = std::max(0, cell.y - reach); y <= std::min(g.height - 1, cell.y + reach); ++y) {
+    for (int x = std::max(0, cell.x - reach); x <= std::min(g.width - 1, cell.x + reach); ++x) {
+      if (truth.at({x, y}) != CellState::Occupied) continue;
+      const std::int64_t dx = x - cell.x, dy = y - cell.y;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+  }
+  return clearanceFromSquared(static_cast<double>(best));
 }
 
 const CellSet& World::cachedStartCandidates(double radius_m) const {
@@ -209,7 +231,7 @@ std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
     }
   }
   auto r = std::make_shared<const ReachableObservable>(computeReachableObservable(
-      truth, start, cspace_radius_m, max_range_m, &clearance, with_witness));
+      truth, start, cspace_radius_m, max_range_m, &clearance2, with_witness));
   // A start off C-space gets its own entry (its component may be found from another start).
   if (slot)
     *slot = r;
@@ -260,7 +282,28 @@ void CellSet::Iterator::skip() {
 CellSet startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
   const std::size_t n = world.truth.size();
-  auto ok = [&](std::size_t i) { return world.clearance[i] > radius_m; };
+  // clearance > radius, as the float clearance says it: the clearance grows with the squared
+  // distance, so that is a squared distance of at least 'need'. Past saturation (robots
+  // over 255 cells wide) the exact clearances are computed again for this.
+  std::uint32_t lo = 0, hi = World::kClearance2Max + 1u;  // the first passing value in [lo, hi]
+  while (lo < hi) {
+    const std::uint32_t mid = (lo + hi) / 2;
+    if (world.clearanceFromSquared(mid) > radius_m)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  const std::uint32_t need = lo;
+  std::vector<float> exact;
+  if (need > World::kClearance2Max) {
+    squaredDistanceTransformInto(
+        g.width, g.height, [&](std::size_t i) { return world.truth[i] == CellState::Occupied; },
+        true, exact);
+  }
+  auto ok = [&](std::size_t i) {
+    return exact.empty() ? world.clearance2[i] >= need
+                         : world.clearanceFromSquared(exact[i]) > radius_m;
+  };
   // The 8-connected regions of the cells that pass, by flood fill. The first pass only
   // measures them (a bit per cell marks the cells met) and keeps the first largest, by its
   // first cell; the second fills that one again into the result.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -87,8 +88,21 @@ struct World {
   TruthMap truth;
   /// The map's own resolution, before map.resolution_m changed it. [Units: m]
   double native_resolution_m = 0.0;
-  /// Distance from each cell centre to the nearest occupied cell centre (or the border). [Units: m]
-  Grid<float> clearance;
+  /// Largest value of clearance2: squared distances from it up are stored as it.
+  static constexpr std::uint16_t kClearance2Max = 0xFFFF;
+  /// Squared distance from each cell centre to the nearest occupied cell centre (or a cell
+  /// just beyond the border), in cells^2, saturated at kClearance2Max (2 bytes a cell: the
+  /// robot's tests only need it near the robot's radius). [Units: cells^2]
+  Grid<std::uint16_t> clearance2;
+  /// The clearance of cell 'i' in metres, as a float: exact (the float every version of the
+  /// world stored) below saturation, a lower bound at it. [Units: m]
+  float clearanceM(std::size_t i) const { return clearanceFromSquared(clearance2[i]); }
+  /// The exact clearance of 'cell' (brute force past saturation: for diagnostics). [Units: m]
+  float exactClearanceM(Cell cell) const;
+  /// The float clearance of a squared distance of 'd2' cells^2 on this grid. [Units: m]
+  float clearanceFromSquared(double d2) const {
+    return static_cast<float>(std::sqrt(static_cast<float>(d2)) * truth.geometry().resolution);
+  }
 
  private:
   mutable std::mutex cache_mutex_;

@@ -120,7 +120,7 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   }
   const auto w = World::prepare("t", "test", t);
   for (const Cell s : {Cell{32, 24}, Cell{2, 2}, Cell{60, 40}}) {
-    const auto a = computeReachableObservable(t, s, 0.3, 30.0, &w->clearance);
+    const auto a = computeReachableObservable(t, s, 0.3, 30.0, &w->clearance2);
     const auto b = computeReachableObservable(t, s, 0.3, 30.0);
     EXPECT_EQ(a.reachable, b.reachable);
     EXPECT_EQ(a.observable, b.observable);
@@ -151,7 +151,7 @@ TEST(Reachable, WitnessesAreLeftOutOnlyWhenNotAskedFor) {
   EXPECT_EQ(a->reachable, b->reachable);
   EXPECT_EQ(a->observable, b->observable);
   EXPECT_EQ(w->cachedReachable({60, 25}, 0.4, 30.0).get(), b.get());  // replaced the entry
-  const auto full = computeReachableObservable(w->truth, {20, 25}, 0.4, 30.0, &w->clearance);
+  const auto full = computeReachableObservable(w->truth, {20, 25}, 0.4, 30.0, &w->clearance2);
   EXPECT_EQ(full.witness, b->witness);
 }
 

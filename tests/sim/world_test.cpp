@@ -95,9 +95,34 @@ TEST(World, ComponentsMatchACellByCellFlood) {
 
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(21, 11, 0.05));
-  EXPECT_NEAR(w->clearance.at({10, 5}), 5 * 0.05, 1e-6);
-  EXPECT_NEAR(w->clearance.at({1, 1}), 0.05, 1e-6);
-  EXPECT_EQ(w->clearance.at({0, 0}), 0.0f);
+  const GridGeometry& g = w->truth.geometry();
+  EXPECT_NEAR(w->clearanceM(g.index({10, 5})), 5 * 0.05, 1e-6);
+  EXPECT_NEAR(w->clearanceM(g.index({1, 1})), 0.05, 1e-6);
+  EXPECT_EQ(w->clearanceM(g.index({0, 0})), 0.0f);
+  EXPECT_EQ(w->clearance2.at({10, 5}), 25);
+}
+
+TEST(World, SaturatedClearanceIsALowerBoundAndExactOnDemand) {
+  // An open 700 x 700 room at 1 cm: its middle is 349 cells from the walls.
+  auto open = World::prepare("t", "test", exsim_test::walledRoom(700, 700, 0.01));
+  const Cell mid{350, 350};
+  EXPECT_EQ(open->clearance2.at(mid), World::kClearance2Max);
+  EXPECT_NEAR(open->exactClearanceM(mid), 349 * 0.01, 1e-6);
+  EXPECT_LE(open->clearanceM(open->truth.geometry().index(mid)), open->exactClearanceM(mid));
+  EXPECT_NEAR(open->exactClearanceM({5, 350}), 5 * 0.01, 1e-6);
+  // Start candidates past saturation (a 3 m robot) are exact all the same.
+  const auto cand = startCandidates(*open, 3.0);
+  ASSERT_FALSE(cand.empty());
+  const GridGeometry& g = open->truth.geometry();
+  std::size_t expected = 0;
+  for (int y = 0; y < 700; y += 7) {
+    for (int x = 0; x < 700; x += 7) {
+      const bool pass = open->exactClearanceM({x, y}) > 3.0;
+      expected += pass;
+      ASSERT_EQ(cand.contains(g.index({x, y})), pass) << x << "," << y;
+    }
+  }
+  EXPECT_GT(expected, 0u);
 }
 
 TEST(World, DiscSurelyClearOnlyWhenTheDiscTouchesNothing) {
@@ -124,7 +149,7 @@ TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(200, 120, 0.05));
   const auto cand = startCandidates(*w, 0.38);
   ASSERT_FALSE(cand.empty());
-  for (const auto c : cand) EXPECT_GT(w->clearance[c], 0.38f);
+  for (const auto c : cand) EXPECT_GT(w->clearanceM(c), 0.38f);
   const Pose2 a = drawStart(*w, cand, 42), b = drawStart(*w, cand, 42), c = drawStart(*w, cand, 43);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
