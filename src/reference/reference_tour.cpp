@@ -90,7 +90,7 @@ void scan360(const TruthMap& truth, Cell from, double range, Mark& mark, double 
 class RDistance {
  public:
   static constexpr std::uint32_t kStraight = 70, kDiagonal = 99;
-  RDistance(const GridGeometry& g, const std::vector<std::uint8_t>& r) : g_(g), r_(r) {
+  RDistance(const GridGeometry& g, const BitMask& r) : g_(g), r_(r) {
     dist_.assign(r.size(), kInf);
     parent_.assign(r.size(), 255);
   }
@@ -164,7 +164,7 @@ class RDistance {
            r_[static_cast<std::size_t>(y) * g_.width + x];
   }
   const GridGeometry& g_;
-  const std::vector<std::uint8_t>& r_;
+  const BitMask& r_;
   std::vector<std::uint64_t> dist_;
   std::vector<std::uint8_t> parent_;
   std::vector<std::uint32_t> touched_;

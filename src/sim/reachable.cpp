@@ -18,19 +18,15 @@ ReachableObservable emptyResult(const TruthMap& truth, double radius, double ran
   ReachableObservable r;
   r.cspace_radius_m = radius;
   r.max_range_m = range;
-  r.reachable.assign(truth.size(), 0);
-  r.observable.assign(truth.size(), 0);
+  r.reachable = BitMask(truth.size());
+  r.observable = BitMask(truth.size());
   r.witness.assign(truth.size(), ReachableObservable::kNone);
   return r;
 }
 
 void finish(const TruthMap& truth, ReachableObservable& r) {
-  r.reachable_cells = 0;
-  r.observable_cells = 0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    r.reachable_cells += r.reachable[i];
-    r.observable_cells += r.observable[i];
-  }
+  r.reachable_cells = r.reachable.count();
+  r.observable_cells = r.observable.count();
   const double res = truth.geometry().resolution;
   r.observable_area_m2 = static_cast<double>(r.observable_cells) * res * res;
 }
@@ -219,18 +215,26 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   r.cspace_radius_m = cspace_radius_m;
   r.max_range_m = max_range_m;
   const GridGeometry& g = truth.geometry();
-  r.reachable = componentOf(truth, start, cspace_radius_m, clearance2);
-  r.observable = r.reachable;  // R is part of it
+  // Bytes while growing (the loops below read them cell by cell), bits in the result.
+  std::vector<std::uint8_t> reach = componentOf(truth, start, cspace_radius_m, clearance2);
+  std::vector<std::uint8_t> obs = reach;  // R is part of it
+  auto done = [&] {
+    r.reachable = BitMask(reach);
+    reach = {};
+    r.observable = BitMask(obs);
+    obs = {};
+    finish(truth, r);
+  };
   if (keep_witness) r.witness.assign(truth.size(), ReachableObservable::kNone);
   const double range = max_range_m / g.resolution;
   bool any = false;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (!r.reachable[i]) continue;
+    if (!reach[i]) continue;
     any = true;
     if (keep_witness) r.witness[i] = static_cast<std::uint32_t>(i);
   }
   if (!any) {
-    finish(truth, r);
+    done();
     return r;
   }
   const int w = g.width, h = g.height;
@@ -241,7 +245,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   };
   std::deque<Accepted> queue;
   auto accept = [&](std::size_t j, std::uint32_t wit) {
-    r.observable[j] = 1;
+    obs[j] = 1;
     if (keep_witness) r.witness[j] = wit;
     queue.push_back({static_cast<std::uint32_t>(j), wit});
   };
@@ -255,7 +259,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
     // The seeds: R's cells with an 8-neighbour outside R.
     for (int y = 0; y < h; ++y) {
-      const std::uint8_t* row = &r.reachable[static_cast<std::size_t>(y) * w];
+      const std::uint8_t* row = &reach[static_cast<std::size_t>(y) * w];
       const std::uint8_t* up = y + 1 < h ? row + w : nullptr;
       const std::uint8_t* down = y > 0 ? row - w : nullptr;
       for (int x = 0; x < w; ++x) {
@@ -319,7 +323,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
                      if (truth[i] == CellState::Occupied) return false;
                      const double ex = x - n.x, ey = y - n.y;
                      if (ex * ex + ey * ey > range * range) return false;
-                     if (r.reachable[i]) {
+                     if (reach[i]) {
                        found = static_cast<std::uint32_t>(i);
                        return false;
                      }
@@ -342,7 +346,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         const Cell n{cc.x + dx, cc.y + dy};
         if (!g.contains(n)) continue;
         const std::size_t j = g.index(n);
-        if (r.observable[j] || truth[j] != CellState::Free) continue;
+        if (obs[j] || truth[j] != CellState::Free) continue;
         if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
           if (lineOfSight(truth, wc, n, range)) {
             accept(j, wit);
@@ -358,7 +362,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
       }
     }
   }
-  finish(truth, r);
+  done();
   return r;
 }
 
@@ -366,7 +370,7 @@ ReachableObservable bruteForceReachableObservable(const TruthMap& truth, Cell st
                                                   double cspace_radius_m, double max_range_m) {
   ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
   const GridGeometry& g = truth.geometry();
-  r.reachable = reachableComponent(truth, start, cspace_radius_m);
+  r.reachable = BitMask(reachableComponent(truth, start, cspace_radius_m));
   const double range = max_range_m / g.resolution;
   std::vector<std::uint32_t> sources;
   for (std::size_t i = 0; i < truth.size(); ++i)
@@ -376,7 +380,7 @@ ReachableObservable bruteForceReachableObservable(const TruthMap& truth, Cell st
     const Cell c = g.cellAt(i);
     for (const std::uint32_t s : sources) {
       if (lineOfSight(truth, g.cellAt(s), c, range)) {
-        r.observable[i] = 1;
+        r.observable.set(i);
         r.witness[i] = s;
         break;
       }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid/bit_mask.h"
 #include "grid/grid.h"
 
 namespace exsim {
@@ -21,10 +22,10 @@ struct ReachableObservable {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   double cspace_radius_m = 0.0;
   double max_range_m = 0.0;
-  /// 1 on the cells of R.
-  std::vector<std::uint8_t> reachable;
-  /// 1 on the reachable observable cells (R is part of it).
-  std::vector<std::uint8_t> observable;
+  /// The cells of R.
+  BitMask reachable;
+  /// The reachable observable cells (R is part of it).
+  BitMask observable;
   /// Per observable cell, a cell of R that sees it (itself on R); kNone elsewhere. Empty
   /// when computed without witnesses (runs need none: 4 bytes a cell).
   std::vector<std::uint32_t> witness;
@@ -32,7 +33,7 @@ struct ReachableObservable {
   std::size_t observable_cells = 0;
   double observable_area_m2 = 0.0;
   /// True if 'index' is a cell of R.
-  bool isReachable(std::size_t index) const { return reachable[index] != 0; }
+  bool isReachable(std::size_t index) const { return reachable[index]; }
 };
 
 /// Below this share of the start's free component the reachable observable area is "much

@@ -139,27 +139,24 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
   // cut to the area.
   start_component_ = world_->cachedComponent(sc);
   start_component_size_ = start_component_->size;
-  in_start_component_ = start_component_->mask.data();
+  in_start_component_ = &start_component_->mask;
   reachable_ =
       world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
-  in_observable_ = reachable_->observable.data();
+  in_observable_ = &reachable_->observable;
   observable_size_ = reachable_->observable_cells;
   // The exploration area: goals only inside, coverage counted inside.
   if (const std::vector<Vec2> area = config_.exploration.areaPolygon(); !area.empty()) {
     in_area_ = polygonMask(g, area);
     goal_allowed_ = in_area_;
+    const BitMask in_area(in_area_);
     own_component_ = start_component_->mask;
+    own_component_ &= in_area;
     own_observable_ = reachable_->observable;
-    start_component_size_ = 0;
-    observable_size_ = 0;
-    for (std::size_t i = 0; i < in_area_.size(); ++i) {
-      own_component_[i] &= in_area_[i];
-      own_observable_[i] &= in_area_[i];
-      start_component_size_ += own_component_[i];
-      observable_size_ += own_observable_[i];
-    }
-    in_start_component_ = own_component_.data();
-    in_observable_ = own_observable_.data();
+    own_observable_ &= in_area;
+    start_component_size_ = own_component_.count();
+    observable_size_ = own_observable_.count();
+    in_start_component_ = &own_component_;
+    in_observable_ = &own_observable_;
   }
   metrics_.reachable_area_m2 = static_cast<double>(observable_size_) * g.resolution * g.resolution;
   // The run's random generator (random selectors, sampled candidates): from the strategy's
@@ -189,8 +186,8 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
         const std::size_t b =
             static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
             static_cast<std::size_t>(x / side);
-        component_free_in_block_[b] += in_start_component_[g.index({x, y})];
-        observable_in_block_[b] += in_observable_[g.index({x, y})];
+        component_free_in_block_[b] += in_start_component_->bit(g.index({x, y}));
+        observable_in_block_[b] += in_observable_->bit(g.index({x, y}));
       }
     }
   }
@@ -792,8 +789,8 @@ bool Simulation::step() {
                                              pose_.theta + scanner_.beamAngle(beam_index_),
                                              config_.scanner, &newly_free_);
     for (const std::uint32_t i : newly_free_) {
-      known_free_in_component_ += in_start_component_[i];
-      known_free_observable_ += in_observable_[i];
+      known_free_in_component_ += in_start_component_->bit(i);
+      known_free_observable_ += in_observable_->bit(i);
     }
     updateCoverageLevels();
     if (r.changed > 0) last_progress_s_ = time_s_;

@@ -239,15 +239,15 @@ class Simulation {
   std::shared_ptr<const FreeComponent> start_component_;
   std::size_t start_component_size_ = 0;
   std::size_t known_free_in_component_ = 0;
-  // One byte per cell, 1 where the truth's cell is in the start's component (inside the
-  // area, if any): the world's mask, or own_component_ with an area.
-  const std::uint8_t* in_start_component_ = nullptr;
-  std::vector<std::uint8_t> own_component_;
-  // The reachable observable cells (in the area, if any), as bytes like the component's:
-  // the world's, or own_observable_ with an area.
+  // The cells of the start's component (inside the area, if any): the world's mask, or
+  // own_component_ with an area.
+  const BitMask* in_start_component_ = nullptr;
+  BitMask own_component_;
+  // The reachable observable cells (in the area, if any): the world's, or own_observable_
+  // with an area.
   std::shared_ptr<const ReachableObservable> reachable_;
-  const std::uint8_t* in_observable_ = nullptr;
-  std::vector<std::uint8_t> own_observable_;
+  const BitMask* in_observable_ = nullptr;
+  BitMask own_observable_;
   std::size_t observable_size_ = 0;
   std::size_t known_free_observable_ = 0;
   std::size_t next_level_ = 0, next_swept_level_ = 0;

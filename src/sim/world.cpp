@@ -139,11 +139,11 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
     if (c->mask[ci]) return c;
   }
   auto c = std::make_shared<FreeComponent>();
-  c->mask.assign(truth.size(), 0);
+  c->mask = BitMask(truth.size());
   // 4-connected: a diagonal between two wall cells is not a way through. Filled by rows:
   // each popped seed fills its whole run of free cells and seeds the rows above and below.
   std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(ci)};
-  c->mask[ci] = 1;
+  c->mask.set(ci);
   std::size_t count = 0;
   const auto w = static_cast<std::size_t>(g.width);
   auto fresh = [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; };
@@ -152,8 +152,8 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
     stack.pop_back();
     const std::size_t row = s - s % w;
     std::size_t x0 = s - row, x1 = x0;
-    while (x0 > 0 && fresh(row + x0 - 1)) c->mask[row + --x0] = 1;
-    while (x1 + 1 < w && fresh(row + x1 + 1)) c->mask[row + ++x1] = 1;
+    while (x0 > 0 && fresh(row + x0 - 1)) c->mask.set(row + --x0);
+    while (x1 + 1 < w && fresh(row + x1 + 1)) c->mask.set(row + ++x1);
     count += x1 - x0 + 1;
     for (const std::size_t other : {row - w, row + w}) {
       if ((other == row - w && row == 0) || (other == row + w && row + w >= truth.size())) continue;
@@ -165,7 +165,7 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
         }
         if (in_span) continue;
         in_span = true;
-        c->mask[other + x] = 1;
+        c->mask.set(other + x);
         stack.push_back(static_cast<std::uint32_t>(other + x));
       }
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grid/bit_mask.h"
 #include "grid/grid.h"
 #include "sim/reachable.h"
 
@@ -71,8 +72,8 @@ class CellSet {
 
 /// One 4-connected component of the truth's free cells.
 struct FreeComponent {
-  /// 1 on the component's cells.
-  std::vector<std::uint8_t> mask;
+  /// The component's cells.
+  BitMask mask;
   /// Its number of cells.
   std::size_t size = 0;
 };

@@ -89,7 +89,7 @@ TEST(World, ComponentsMatchACellByCellFlood) {
     }
     const auto comp = w->cachedComponent(g.cellAt(s));
     ASSERT_EQ(comp->size, n);
-    ASSERT_EQ(comp->mask, seen);
+    ASSERT_EQ(comp->mask, BitMask(seen));
   }
 }
 

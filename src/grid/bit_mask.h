@@ -1,0 +1,47 @@
+#pragma once
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace exsim {
+
+/// One bit per cell of a grid (flat index), for the masks a world shares with its runs (the
+/// start's component, the reachable and observable cells): an eighth of a byte mask's memory.
+class BitMask {
+ public:
+  BitMask() = default;
+  /// 'cells' cells, none set.
+  explicit BitMask(std::size_t cells) : cells_(cells), words_((cells + 63) / 64, 0) {}
+  /// The cells where 'bytes' is nonzero.
+  explicit BitMask(const std::vector<std::uint8_t>& bytes) : BitMask(bytes.size()) {
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+      if (bytes[i]) set(i);
+  }
+
+  /// Number of cells (set or not).
+  std::size_t size() const { return cells_; }
+  bool operator[](std::size_t i) const { return ((words_[i >> 6] >> (i & 63)) & 1u) != 0; }
+  /// 1 if cell 'i' is set, else 0 (for counting).
+  std::size_t bit(std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
+  void set(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  /// Cells set.
+  std::size_t count() const {
+    std::size_t n = 0;
+    for (const std::uint64_t w : words_) n += static_cast<std::size_t>(std::popcount(w));
+    return n;
+  }
+  /// Keeps only the cells also set in 'other' (of the same size).
+  BitMask& operator&=(const BitMask& other) {
+    for (std::size_t k = 0; k < words_.size(); ++k) words_[k] &= other.words_[k];
+    return *this;
+  }
+  friend bool operator==(const BitMask&, const BitMask&) = default;
+
+ private:
+  std::size_t cells_ = 0;
+  std::vector<std::uint64_t> words_;
+};
+
+}  // namespace exsim
