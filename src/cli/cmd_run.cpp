@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,19 @@ void noteSmallReachableArea(const World& world, const Pose2& start, const RunMet
                  "(%.0f %%: openings narrower than the robot); coverage_reachable counts that\n",
                  m.reachable_area_m2, free_m2, 100.0 * m.reachable_area_m2 / free_m2);
   }
+}
+
+// The run's JSON object with "prep_wall_s" (the world preparation's wall time, which the
+// run's own wall_s leaves out) after "real_time_factor", printed with an indent of 2.
+std::string withPrepWall(const std::string& run_json, double prep_wall_s) {
+  const auto in = nlohmann::ordered_json::parse(run_json);
+  nlohmann::ordered_json out;
+  for (auto it = in.begin(); it != in.end(); ++it) {
+    out[it.key()] = it.value();
+    if (it.key() == "real_time_factor") out["prep_wall_s"] = prep_wall_s;
+  }
+  if (!out.contains("prep_wall_s")) out["prep_wall_s"] = prep_wall_s;
+  return out.dump(2);
 }
 
 }  // namespace
@@ -70,6 +84,9 @@ void addRunCommands(CLI::App& app) {
       throw InputError("strategy '" + args->strategy +
                        "' is driven by hand: use exsim view --operator (with --input-script to "
                        "replay timed keys)");
+    // World preparation, timed apart from the run: loading (generating, resampling,
+    // rasterising), the distance transform, the start, its component and reachable area.
+    const auto prep_start = std::chrono::steady_clock::now();
     auto world = loadWorld(args->map, config);
     if (const double res = world->truth.geometry().resolution; res != world->native_resolution_m)
       std::cerr << "exsim: map '" << world->name
@@ -89,6 +106,8 @@ void addRunCommands(CLI::App& app) {
     RecordOptions record;
     record.trajectory = !args->out.empty() || !args->snapshot.empty();
     Simulation sim(world, config, makeStrategy(args->strategy, config), pose, record);
+    const double prep_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_start).count();
     while (sim.step()) {
     }
     RunResult result = sim.result();
@@ -105,7 +124,7 @@ void addRunCommands(CLI::App& app) {
     result.has_seed = !explicit_start;
     result.seed = args->seed;
     if (!args->out.empty()) writeRunDirectory(args->out, result, config);
-    std::cout << runResultJson(result, nullptr, 2) << std::endl;
+    std::cout << withPrepWall(runResultJson(result, nullptr, -1), prep_wall_s) << std::endl;
   });
 
   auto cfg = std::make_shared<RunArgs>();
