@@ -7,6 +7,7 @@
 #include <numeric>
 #include <utility>
 
+#include "grid/flood_fill.h"
 #include "sensor/beam_walk.h"
 #include "sim/world.h"
 
@@ -128,25 +129,12 @@ std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double 
     if (best < 0) return out;
     start = seed;
   }
-  std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(g.index(start))};
-  out[g.index(start)] = 1;
-  while (!stack.empty()) {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
-    const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !in(cx + dx, cy + dy)) continue;
-        // No corner cutting, as the planner's search.
-        if (dx != 0 && dy != 0 && (!in(cx + dx, cy) || !in(cx, cy + dy))) continue;
-        const std::size_t j = static_cast<std::size_t>(cy + dy) * w + (cx + dx);
-        if (out[j]) continue;
-        out[j] = 1;
-        stack.push_back(static_cast<std::uint32_t>(j));
-      }
-    }
-  }
+  // 8-connected without corner cutting (as the planner's search) is 4-connected: a diagonal
+  // step is allowed only when both cells beside it are in, and those two 4-steps make it.
+  std::vector<std::uint32_t> stack;
+  floodFillSpans(
+      w, h, g.index(start), false, [&](std::size_t j) { return ok[j] && !out[j]; },
+      [&](std::size_t j) { out[j] = 1; }, stack);
   return out;
 }
 
@@ -238,6 +226,21 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     return r;
   }
   const int w = g.width, h = g.height;
+  // lineOfSight(from, to), first by the clearances when given: every cell of the Bresenham
+  // line has its centre within half a cell of the segment, so within |to - from| + 1/2 of
+  // either end; when no occupied centre is that close to one end (a saturated clearance
+  // is a lower bound), the line is clear.
+  auto visible = [&](Cell from, std::size_t from_i, Cell to, std::size_t to_i) {
+    const double dx = to.x - from.x, dy = to.y - from.y;
+    const double dd = dx * dx + dy * dy;
+    if (dd > range * range) return false;
+    if (clearance2) {
+      const double reach = std::sqrt(dd) + 1.0;
+      const double reach2 = reach * reach;
+      if ((*clearance2)[from_i] > reach2 || (*clearance2)[to_i] > reach2) return true;
+    }
+    return lineOfSight(truth, from, to, range);
+  };
   // The cells accepted outside R, each with its witness, first in first out; a deque frees
   // the entries taken as it goes.
   struct Accepted {
@@ -289,7 +292,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
             if (visited.get(j) || truth[j] != CellState::Free) continue;
             visited.set(j);
             next.push_back({nx, ny, static_cast<std::uint32_t>(j), c.source});
-            if (lineOfSight(truth, sc, {nx, ny}, range)) accept(j, c.source);
+            if (visible(sc, c.source, {nx, ny}, j)) accept(j, c.source);
           }
         }
       }
@@ -329,7 +332,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
                      }
                      return true;
                    });
-      if (found != ReachableObservable::kNone && lineOfSight(truth, g.cellAt(found), n, range))
+      if (found != ReachableObservable::kNone && visible(g.cellAt(found), found, n, g.index(n)))
         return found;
     }
     return ReachableObservable::kNone;
@@ -348,7 +351,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         const std::size_t j = g.index(n);
         if (obs[j] || truth[j] != CellState::Free) continue;
         if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
-          if (lineOfSight(truth, wc, n, range)) {
+          if (visible(wc, wit, n, j)) {
             accept(j, wit);
             continue;
           }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "grid/error.h"
+#include "grid/flood_fill.h"
 
 namespace exsim {
 
@@ -140,36 +141,12 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
   }
   auto c = std::make_shared<FreeComponent>();
   c->mask = BitMask(truth.size());
-  // 4-connected: a diagonal between two wall cells is not a way through. Filled by rows:
-  // each popped seed fills its whole run of free cells and seeds the rows above and below.
-  std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(ci)};
-  c->mask.set(ci);
-  std::size_t count = 0;
-  const auto w = static_cast<std::size_t>(g.width);
-  auto fresh = [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; };
-  while (!stack.empty()) {
-    const std::size_t s = stack.back();
-    stack.pop_back();
-    const std::size_t row = s - s % w;
-    std::size_t x0 = s - row, x1 = x0;
-    while (x0 > 0 && fresh(row + x0 - 1)) c->mask.set(row + --x0);
-    while (x1 + 1 < w && fresh(row + x1 + 1)) c->mask.set(row + ++x1);
-    count += x1 - x0 + 1;
-    for (const std::size_t other : {row - w, row + w}) {
-      if ((other == row - w && row == 0) || (other == row + w && row + w >= truth.size())) continue;
-      bool in_span = false;  // one seed per span of fresh cells; it fills the span
-      for (std::size_t x = x0; x <= x1; ++x) {
-        if (!fresh(other + x)) {
-          in_span = false;
-          continue;
-        }
-        if (in_span) continue;
-        in_span = true;
-        c->mask.set(other + x);
-        stack.push_back(static_cast<std::uint32_t>(other + x));
-      }
-    }
-  }
+  // 4-connected: a diagonal between two wall cells is not a way through.
+  std::vector<std::uint32_t> stack;
+  const std::size_t count = floodFillSpans(
+      g.width, g.height, ci, false,
+      [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; },
+      [&](std::size_t j) { c->mask.set(j); }, stack);
   c->size = count;
   components_.push_back(c);
   return c;
@@ -309,27 +286,9 @@ CellSet startCandidates(const World& world, double radius_m) {
   // first cell; the second fills that one again into the result.
   std::vector<std::uint32_t> stack;
   auto flood = [&](std::size_t seed, CellSet& mark) {
-    std::size_t count = 0;
-    mark.insert(seed);
-    stack.push_back(static_cast<std::uint32_t>(seed));
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      ++count;
-      const Cell cc = g.cellAt(c);
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell nb{cc.x + dx, cc.y + dy};
-          if ((dx == 0 && dy == 0) || !g.contains(nb)) continue;
-          const std::size_t j = g.index(nb);
-          if (!mark.contains(j) && ok(j)) {
-            mark.insert(j);
-            stack.push_back(static_cast<std::uint32_t>(j));
-          }
-        }
-      }
-    }
-    return count;
+    return floodFillSpans(
+        g.width, g.height, seed, true, [&](std::size_t j) { return !mark.contains(j) && ok(j); },
+        [&](std::size_t j) { mark.insert(j); }, stack);
   };
   std::size_t best_size = 0, best_seed = 0;
   {
