@@ -180,6 +180,10 @@ class TriedMemo {
 struct Carried {
   int x, y;
   std::uint32_t index, source;
+  // The source's coordinates and squared clearance (0 without clearances), carried along
+  // so that no entry looks them up again.
+  int sx, sy;
+  std::uint32_t source_c2;
 };
 
 // One bit per cell.
@@ -230,14 +234,15 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   // line has its centre within half a cell of the segment, so within |to - from| + 1/2 of
   // either end; when no occupied centre is that close to one end (a saturated clearance
   // is a lower bound), the line is clear.
-  auto visible = [&](Cell from, std::size_t from_i, Cell to, std::size_t to_i) {
+  auto c2 = [&](std::size_t i) -> std::uint32_t { return clearance2 ? (*clearance2)[i] : 0u; };
+  auto visible = [&](Cell from, std::uint32_t from_c2, Cell to, std::size_t to_i) {
     const double dx = to.x - from.x, dy = to.y - from.y;
     const double dd = dx * dx + dy * dy;
     if (dd > range * range) return false;
     if (clearance2) {
       const double reach = std::sqrt(dd) + 1.0;
       const double reach2 = reach * reach;
-      if ((*clearance2)[from_i] > reach2 || (*clearance2)[to_i] > reach2) return true;
+      if (from_c2 > reach2 || (*clearance2)[to_i] > reach2) return true;
     }
     return lineOfSight(truth, from, to, range);
   };
@@ -274,7 +279,8 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         for (int xx = x0; xx <= x1 && !edge; ++xx)
           edge = !row[xx] || (up && !up[xx]) || (down && !down[xx]);
         if (edge)
-          layer.push_back({x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i)});
+          layer.push_back(
+              {x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i), x, y, c2(i)});
       }
     }
     // The band outside R is about the C-space radius deep; deeper cells (behind openings) are
@@ -283,7 +289,6 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     for (int d = 0; d < depth && !layer.empty(); ++d) {
       next.clear();
       for (const Carried& c : layer) {
-        const Cell sc = g.cellAt(c.source);
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const int nx = c.x + dx, ny = c.y + dy;
@@ -291,8 +296,9 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
             const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
             if (visited.get(j) || truth[j] != CellState::Free) continue;
             visited.set(j);
-            next.push_back({nx, ny, static_cast<std::uint32_t>(j), c.source});
-            if (visible(sc, c.source, {nx, ny}, j)) accept(j, c.source);
+            next.push_back(
+                {nx, ny, static_cast<std::uint32_t>(j), c.source, c.sx, c.sy, c.source_c2});
+            if (visible({c.sx, c.sy}, c.source_c2, {nx, ny}, j)) accept(j, c.source);
           }
         }
       }
@@ -332,7 +338,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
                      }
                      return true;
                    });
-      if (found != ReachableObservable::kNone && visible(g.cellAt(found), found, n, g.index(n)))
+      if (found != ReachableObservable::kNone && visible(g.cellAt(found), c2(found), n, g.index(n)))
         return found;
     }
     return ReachableObservable::kNone;
@@ -343,6 +349,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     const std::uint32_t wit = c.witness;
     const Cell cc = g.cellAt(c.index);
     const Cell wc = g.cellAt(wit);
+    const std::uint32_t wit_c2 = c2(wit);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
@@ -351,7 +358,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         const std::size_t j = g.index(n);
         if (obs[j] || truth[j] != CellState::Free) continue;
         if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
-          if (visible(wc, wit, n, j)) {
+          if (visible(wc, wit_c2, n, j)) {
             accept(j, wit);
             continue;
           }
