@@ -8,7 +8,7 @@ import pytest
 import exsim
 from conftest import FAST
 
-WALL = {"wall_s", "planning_wall_s", "real_time_factor"}
+WALL = {"wall_s", "planning_wall_s", "real_time_factor", "prep_wall_s"}
 
 
 def strip_wall(d):

@@ -81,6 +81,7 @@ TEST(RunCli, SameSeedSameResultApartFromWallTime) {
     j->erase("planning_wall_s");
     j->erase("wall_s");
     j->erase("real_time_factor");
+    j->erase("prep_wall_s");
   }
   EXPECT_EQ(ja.dump(), jb.dump());
 }
