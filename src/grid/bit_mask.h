@@ -32,6 +32,19 @@ class BitMask {
     for (const std::uint64_t w : words_) n += static_cast<std::size_t>(std::popcount(w));
     return n;
   }
+  /// Cells set among [lo, hi) (lo <= hi <= size()).
+  std::size_t countRange(std::size_t lo, std::size_t hi) const {
+    std::size_t n = 0;
+    while (lo < hi) {
+      const std::size_t word = lo >> 6, bit = lo & 63;
+      const std::size_t take = hi - lo < 64 - bit ? hi - lo : 64 - bit;
+      const std::uint64_t bits = words_[word] >> bit;
+      n += static_cast<std::size_t>(
+          std::popcount(take == 64 ? bits : bits & ((std::uint64_t{1} << take) - 1)));
+      lo += take;
+    }
+    return n;
+  }
   /// Keeps only the cells also set in 'other' (of the same size).
   BitMask& operator&=(const BitMask& other) {
     for (std::size_t k = 0; k < words_.size(); ++k) words_[k] &= other.words_[k];

@@ -181,13 +181,17 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
                     static_cast<std::size_t>(knowledge_.blocksY());
     component_free_in_block_.assign(nb, 0);
     observable_in_block_.assign(nb, 0);
+    // Each block's cells on each row are one range of bits.
     for (int y = 0; y < g.height; ++y) {
-      for (int x = 0; x < g.width; ++x) {
-        const std::size_t b =
-            static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
-            static_cast<std::size_t>(x / side);
-        component_free_in_block_[b] += in_start_component_->bit(g.index({x, y}));
-        observable_in_block_[b] += in_observable_->bit(g.index({x, y}));
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
+      std::size_t b =
+          static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX());
+      for (int x0 = 0; x0 < g.width; x0 += side, ++b) {
+        const std::size_t lo = row + static_cast<std::size_t>(x0);
+        const std::size_t hi = row + static_cast<std::size_t>(std::min(g.width, x0 + side));
+        component_free_in_block_[b] +=
+            static_cast<std::uint32_t>(in_start_component_->countRange(lo, hi));
+        observable_in_block_[b] += static_cast<std::uint32_t>(in_observable_->countRange(lo, hi));
       }
     }
   }

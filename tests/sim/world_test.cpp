@@ -177,6 +177,22 @@ TEST(StartPoses, CellSetFindsTheKthCell) {
   }
 }
 
+TEST(BitMaskTest, CountRangeCountsTheSetCells) {
+  std::mt19937_64 rng(9);
+  const std::size_t n = 1000;
+  std::vector<std::uint8_t> bytes(n);
+  for (auto& b : bytes) b = rng() % 2;
+  const BitMask mask(bytes);
+  for (int k = 0; k < 2000; ++k) {
+    std::size_t lo = rng() % (n + 1), hi = rng() % (n + 1);
+    if (lo > hi) std::swap(lo, hi);
+    std::size_t expected = 0;
+    for (std::size_t i = lo; i < hi; ++i) expected += bytes[i];
+    ASSERT_EQ(mask.countRange(lo, hi), expected) << lo << " " << hi;
+  }
+  EXPECT_EQ(mask.countRange(0, n), mask.count());
+}
+
 TEST(StartPoses, LargestRegionOnly) {
   TruthMap t = exsim_test::walledRoom(200, 100, 0.05);
   for (int y = 0; y < 100; ++y)
