@@ -52,7 +52,8 @@ pyb::object typedValue(const Parameter& p) {
     for (const auto& [word, v] : p.keywords)
       if (**d == v) return pyb::str(word);
   }
-  return std::visit([](auto* v) -> pyb::object { return pyb::cast(*v); }, p.target);
+  return std::visit(
+      [](auto* v) -> pyb::object { return pyb::cast(*v); }, p.target);
 }
 
 std::shared_ptr<const World> worldOf(pyb::handle map, const SimConfig& config) {
@@ -73,7 +74,8 @@ Pose2 poseOf(pyb::handle start) {
 }
 
 // The start the CLI would use: explicit, or drawn from the seed (default 0).
-Pose2 startOf(const World& world, const SimConfig& config, pyb::handle start, std::uint64_t seed) {
+Pose2 startOf(const World& world, const SimConfig& config, pyb::handle start,
+              std::uint64_t seed) {
   if (!start.is_none()) return poseOf(start);
   return startForSeed(world, config, seed);
 }
@@ -159,8 +161,8 @@ class PySim {
     long long k = 0;
     return stepWhile([&] {
       const CallerGoalStatus s = caller_->goalStatus();
-      return k++ < max_ticks &&
-             (k == 1 || s == CallerGoalStatus::Pending || s == CallerGoalStatus::Following);
+      return k++ < max_ticks && (k == 1 || s == CallerGoalStatus::Pending ||
+                                 s == CallerGoalStatus::Following);
     });
   }
 
@@ -191,11 +193,10 @@ class PySim {
 
   pyb::array knowledge(pyb::object self) const {
     const GridGeometry& g = sim_->knowledge().geometry();
-    const auto* data =
-        reinterpret_cast<const std::uint8_t*>(sim_->knowledge().states().data().data());
-    pyb::array_t<std::uint8_t> a(
-        {static_cast<pyb::ssize_t>(g.height), static_cast<pyb::ssize_t>(g.width)},
-        {static_cast<pyb::ssize_t>(g.width), pyb::ssize_t{1}}, data, self);
+    const auto* data = reinterpret_cast<const std::uint8_t*>(sim_->knowledge().states().data().data());
+    pyb::array_t<std::uint8_t> a({static_cast<pyb::ssize_t>(g.height),
+                                  static_cast<pyb::ssize_t>(g.width)},
+                                 {static_cast<pyb::ssize_t>(g.width), pyb::ssize_t{1}}, data, self);
     a.attr("setflags")(pyb::arg("write") = false);
     return a;
   }
@@ -266,9 +267,9 @@ class PySim {
     const Cell c = g.toCell(x, y);
     if (!g.contains(c))
       throw InputError("goal (" + std::to_string(x) + ", " + std::to_string(y) +
-                       ") lies outside the map, which covers x in [" + std::to_string(g.origin_x) +
-                       ", " + std::to_string(g.origin_x + g.widthM()) + "), y in [" +
-                       std::to_string(g.origin_y) + ", " +
+                       ") lies outside the map, which covers x in [" +
+                       std::to_string(g.origin_x) + ", " + std::to_string(g.origin_x + g.widthM()) +
+                       "), y in [" + std::to_string(g.origin_y) + ", " +
                        std::to_string(g.origin_y + g.heightM()) + ") m");
     setGoalCell(pyb::make_tuple(c.x, c.y));
   }
@@ -301,13 +302,11 @@ class PySim {
  private:
   void check() const {
     if (failed_)
-      throw std::runtime_error(
-          "this simulation ended with an error (raised before); make a new one");
+      throw std::runtime_error("this simulation ended with an error (raised before); make a new one");
   }
   void needCaller(const char* what) const {
     if (caller_ == nullptr)
-      throw InputError(std::string(what) +
-                       "(): only a simulation made with strategy=None is "
+      throw InputError(std::string(what) + "(): only a simulation made with strategy=None is "
                        "driven by the caller");
   }
   // A caller driving the wheels is done when no valid frontier is left (as a strategy's run
@@ -368,66 +367,62 @@ PYBIND11_MODULE(_exsim, m) {
   });
 
   pyb::class_<PyMap>(m, "Map")
-      .def_property_readonly(
-          "name", [](const PyMap& p) { return p.world->name; },
-          "The name runs report (bundled name, file stem, or KIND-seedN).")
-      .def_property_readonly(
-          "source", [](const PyMap& p) { return p.world->source; }, "Where the map came from.")
-      .def_property_readonly(
-          "resolution", [](const PyMap& p) { return p.world->truth.geometry().resolution; },
-          "Cell side in m.")
-      .def_property_readonly(
-          "origin",
-          [](const PyMap& p) {
-            const auto& g = p.world->truth.geometry();
-            return pyb::make_tuple(g.origin_x, g.origin_y);
-          },
-          "World (x, y) in m of the lower-left corner of cell (0, 0).")
-      .def_property_readonly(
-          "size_m",
-          [](const PyMap& p) {
-            const auto& g = p.world->truth.geometry();
-            return pyb::make_tuple(g.widthM(), g.heightM());
-          },
-          "(width, height) in m.")
-      .def_property_readonly(
-          "shape",
-          [](const PyMap& p) {
-            const auto& g = p.world->truth.geometry();
-            return pyb::make_tuple(g.height, g.width);
-          },
-          "(H, W): rows and columns of the truth array.")
-      .def_property_readonly(
-          "truth",
-          [](pyb::object self) {
-            const PyMap& p = self.cast<const PyMap&>();
-            const auto& g = p.world->truth.geometry();
-            const auto* data = reinterpret_cast<const std::uint8_t*>(p.world->truth.data().data());
-            pyb::array_t<std::uint8_t> a(
-                {static_cast<pyb::ssize_t>(g.height), static_cast<pyb::ssize_t>(g.width)},
-                {static_cast<pyb::ssize_t>(g.width), pyb::ssize_t{1}}, data, self);
-            a.attr("setflags")(pyb::arg("write") = false);
-            return a;
-          },
-          "Read-only H x W uint8 view of the ground truth: 1 free, 2 occupied. "
-          "Row 0 is at the bottom (lowest y), as in the C++ grid: truth[j, i] "
-          "is cell (i, j); numpy.flipud() shows it the usual way up.")
-      .def(
-          "save",
-          [](const PyMap& p, const std::string& prefix) {
-            RawMap raw;
-            raw.cells = p.world->truth;
-            raw.geometry = raw.cells.geometry();
-            saveRosMap(prefix, raw);
-          },
-          pyb::arg("prefix"), "Writes PREFIX.yaml + PREFIX.pgm (ROS map_server form).")
-      .def(
-          "world_to_cell",
-          [](const PyMap& p, double x, double y) {
-            const Cell c = p.world->truth.geometry().toCell(x, y);
-            return pyb::make_tuple(c.x, c.y);
-          },
-          pyb::arg("x"), pyb::arg("y"), "The cell (i, j) holding world point (x, y) in m.")
+      .def_property_readonly("name", [](const PyMap& p) { return p.world->name; },
+                             "The name runs report (bundled name, file stem, or KIND-seedN).")
+      .def_property_readonly("source", [](const PyMap& p) { return p.world->source; },
+                             "Where the map came from.")
+      .def_property_readonly("resolution",
+                             [](const PyMap& p) { return p.world->truth.geometry().resolution; },
+                             "Cell side in m.")
+      .def_property_readonly("origin",
+                             [](const PyMap& p) {
+                               const auto& g = p.world->truth.geometry();
+                               return pyb::make_tuple(g.origin_x, g.origin_y);
+                             },
+                             "World (x, y) in m of the lower-left corner of cell (0, 0).")
+      .def_property_readonly("size_m",
+                             [](const PyMap& p) {
+                               const auto& g = p.world->truth.geometry();
+                               return pyb::make_tuple(g.widthM(), g.heightM());
+                             },
+                             "(width, height) in m.")
+      .def_property_readonly("shape",
+                             [](const PyMap& p) {
+                               const auto& g = p.world->truth.geometry();
+                               return pyb::make_tuple(g.height, g.width);
+                             },
+                             "(H, W): rows and columns of the truth array.")
+      .def_property_readonly("truth",
+                             [](pyb::object self) {
+                               const PyMap& p = self.cast<const PyMap&>();
+                               const auto& g = p.world->truth.geometry();
+                               const auto* data = reinterpret_cast<const std::uint8_t*>(
+                                   p.world->truth.data().data());
+                               pyb::array_t<std::uint8_t> a(
+                                   {static_cast<pyb::ssize_t>(g.height),
+                                    static_cast<pyb::ssize_t>(g.width)},
+                                   {static_cast<pyb::ssize_t>(g.width), pyb::ssize_t{1}}, data,
+                                   self);
+                               a.attr("setflags")(pyb::arg("write") = false);
+                               return a;
+                             },
+                             "Read-only H x W uint8 view of the ground truth: 1 free, 2 occupied. "
+                             "Row 0 is at the bottom (lowest y), as in the C++ grid: truth[j, i] "
+                             "is cell (i, j); numpy.flipud() shows it the usual way up.")
+      .def("save",
+           [](const PyMap& p, const std::string& prefix) {
+             RawMap raw;
+             raw.cells = p.world->truth;
+             raw.geometry = raw.cells.geometry();
+             saveRosMap(prefix, raw);
+           },
+           pyb::arg("prefix"), "Writes PREFIX.yaml + PREFIX.pgm (ROS map_server form).")
+      .def("world_to_cell",
+           [](const PyMap& p, double x, double y) {
+             const Cell c = p.world->truth.geometry().toCell(x, y);
+             return pyb::make_tuple(c.x, c.y);
+           },
+           pyb::arg("x"), pyb::arg("y"), "The cell (i, j) holding world point (x, y) in m.")
       .def(
           "cell_to_world",
           [](const PyMap& p, int i, int j) {
@@ -436,13 +431,12 @@ PYBIND11_MODULE(_exsim, m) {
           },
           pyb::arg("i"), pyb::arg("j"), "The centre (x, y) in m of cell (i, j).");
 
-  m.def("load_map",
-        [](const std::string& name, double resolution_m, const std::string& unknown_as) {
-          SimConfig config;
-          applySetting(config, "map.resolution_m", std::to_string(resolution_m));
-          applySetting(config, "map.unknown_as", unknown_as);
-          return PyMap{loadWorld(name, config)};
-        });
+  m.def("load_map", [](const std::string& name, double resolution_m, const std::string& unknown_as) {
+    SimConfig config;
+    applySetting(config, "map.resolution_m", std::to_string(resolution_m));
+    applySetting(config, "map.unknown_as", unknown_as);
+    return PyMap{loadWorld(name, config)};
+  });
 
   m.def("generate_map", [](const std::string& kind, std::uint64_t seed, double resolution_m) {
     const MapKind k = parseMapKind(kind);
@@ -525,25 +519,25 @@ PYBIND11_MODULE(_exsim, m) {
     return table;
   });
 
-  m.def(
-      "register_selector",
-      [](const std::string& id, const std::string& description, const std::string& selector_name,
-         bool stop_at_goal, bool replan_when_goal_explored, pyb::list params, pyb::object factory) {
-        std::vector<StrategyParamSpec> specs;
-        for (pyb::handle h : params) {
-          auto t = h.cast<pyb::tuple>();
-          StrategyParamSpec s;
-          s.key = t[0].cast<std::string>();
-          s.doc = t[1].cast<std::string>();
-          s.default_value = t[2].cast<double>();
-          s.min = t[3].cast<double>();
-          s.max = t[4].cast<double>();
-          specs.push_back(s);
-        }
-        registerPythonStrategy(id, description, selector_name,
-                               TimingPolicy{stop_at_goal, replan_when_goal_explored}, specs,
-                               std::move(factory));
-      });
+  m.def("register_selector", [](const std::string& id, const std::string& description,
+                                const std::string& selector_name, bool stop_at_goal,
+                                bool replan_when_goal_explored, pyb::list params,
+                                pyb::object factory) {
+    std::vector<StrategyParamSpec> specs;
+    for (pyb::handle h : params) {
+      auto t = h.cast<pyb::tuple>();
+      StrategyParamSpec s;
+      s.key = t[0].cast<std::string>();
+      s.doc = t[1].cast<std::string>();
+      s.default_value = t[2].cast<double>();
+      s.min = t[3].cast<double>();
+      s.max = t[4].cast<double>();
+      specs.push_back(s);
+    }
+    registerPythonStrategy(id, description, selector_name,
+                           TimingPolicy{stop_at_goal, replan_when_goal_explored}, specs,
+                           std::move(factory));
+  });
 
   pyb::class_<PySim>(m, "Simulation", "The C++ half of exsim.Simulation (use that).")
       .def(pyb::init<pyb::handle, pyb::object, pyb::object, pyb::handle, const std::string&,
@@ -557,10 +551,11 @@ PYBIND11_MODULE(_exsim, m) {
       .def_property_readonly("pose", &PySim::pose)
       .def_property_readonly("scanning", &PySim::scanning)
       .def_property_readonly("free_cells", &PySim::freeCount)
-      .def_property_readonly("dt",
-                             [](const PySim& s) { return 1.0 / s.config().scanner.beamRate(); })
-      .def_property_readonly(
-          "knowledge", [](pyb::object self) { return self.cast<const PySim&>().knowledge(self); })
+      .def_property_readonly("dt", [](const PySim& s) {
+        return 1.0 / s.config().scanner.beamRate();
+      })
+      .def_property_readonly("knowledge",
+                             [](pyb::object self) { return self.cast<const PySim&>().knowledge(self); })
       .def("frontier_regions", &PySim::frontierRegions)
       .def_property_readonly("metrics", &PySim::metrics)
       .def_property_readonly("trajectory", &PySim::trajectory)
@@ -574,6 +569,7 @@ PYBIND11_MODULE(_exsim, m) {
       .def_property_readonly("map", &PySim::map)
       .def_property_readonly("max_wheel_speed_mps",
                              [](const PySim& s) { return s.config().robot.max_wheel_speed_mps; })
-      .def_property_readonly(
-          "resolution", [](const PySim& s) { return s.sim().knowledge().geometry().resolution; });
+      .def_property_readonly("resolution", [](const PySim& s) {
+        return s.sim().knowledge().geometry().resolution;
+      });
 }
