@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -486,18 +487,23 @@ PYBIND11_MODULE(_exsim, m) {
     // The same steps, in the same order, as exsim run (src/cli/cmd_run.cpp).
     SimConfig config = makeConfig(config_file, sets);
     rejectManual(strategy, config);
+    const auto prep_start = std::chrono::steady_clock::now();
     auto world = worldOf(map, config);
     const std::uint64_t s = seed.is_none() ? 0 : seed.cast<std::uint64_t>();
     const Pose2 pose = startOf(*world, config, start, s);
     RecordOptions record;
     record.trajectory = !out.empty();
     Simulation sim(world, config, makeStrategy(strategy, config), pose, record);
+    const double prep_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_start).count();
     stepReleased(sim, [] { return true; });
     RunResult result = sim.result();
     result.has_seed = start.is_none();
     result.seed = s;
     if (!out.empty()) writeRunDirectory(out, result, config);
-    return jsonLoads(runResultJson(result, nullptr, -1));
+    pyb::object d = jsonLoads(runResultJson(result, nullptr, -1));
+    d["prep_wall_s"] = prep_wall_s;  // as exsim run prints it
+    return d;
   });
 
   m.def("bench", [](const std::string& path, const std::string& out, int jobs, bool resume) {

@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -21,16 +22,28 @@ namespace {
 void noteSmallReachableArea(const World& world, const Pose2& start, const RunMetrics& m) {
   const GridGeometry& g = world.truth.geometry();
   const Cell c = g.toCell(start.x, start.y);
-  if (!g.contains(c) || world.component.at(c) < 0) return;
-  const double free_m2 =
-      static_cast<double>(world.component_size[static_cast<std::size_t>(world.component.at(c))]) *
-      g.resolution * g.resolution;
+  const auto component = world.cachedComponent(c);
+  if (!component) return;
+  const double free_m2 = static_cast<double>(component->size) * g.resolution * g.resolution;
   if (m.reachable_area_m2 < kSmallReachableShare * free_m2) {
     std::fprintf(stderr,
                  "exsim: note: the robot can see only %.0f of the %.0f m^2 free around its start "
                  "(%.0f %%: openings narrower than the robot); coverage_reachable counts that\n",
                  m.reachable_area_m2, free_m2, 100.0 * m.reachable_area_m2 / free_m2);
   }
+}
+
+// The run's JSON object with "prep_wall_s" (the world preparation's wall time, which the
+// run's own wall_s leaves out) after "real_time_factor", printed with an indent of 2.
+std::string withPrepWall(const std::string& run_json, double prep_wall_s) {
+  const auto in = nlohmann::ordered_json::parse(run_json);
+  nlohmann::ordered_json out;
+  for (auto it = in.begin(); it != in.end(); ++it) {
+    out[it.key()] = it.value();
+    if (it.key() == "real_time_factor") out["prep_wall_s"] = prep_wall_s;
+  }
+  if (!out.contains("prep_wall_s")) out["prep_wall_s"] = prep_wall_s;
+  return out.dump(2);
 }
 
 }  // namespace
@@ -71,6 +84,9 @@ void addRunCommands(CLI::App& app) {
       throw InputError("strategy '" + args->strategy +
                        "' is driven by hand: use exsim view --operator (with --input-script to "
                        "replay timed keys)");
+    // World preparation, timed apart from the run: loading (generating, resampling,
+    // rasterising), the distance transform, the start, its component and reachable area.
+    const auto prep_start = std::chrono::steady_clock::now();
     auto world = loadWorld(args->map, config);
     if (const double res = world->truth.geometry().resolution; res != world->native_resolution_m)
       std::cerr << "exsim: map '" << world->name
@@ -90,6 +106,8 @@ void addRunCommands(CLI::App& app) {
     RecordOptions record;
     record.trajectory = !args->out.empty() || !args->snapshot.empty();
     Simulation sim(world, config, makeStrategy(args->strategy, config), pose, record);
+    const double prep_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_start).count();
     while (sim.step()) {
     }
     RunResult result = sim.result();
@@ -106,7 +124,7 @@ void addRunCommands(CLI::App& app) {
     result.has_seed = !explicit_start;
     result.seed = args->seed;
     if (!args->out.empty()) writeRunDirectory(args->out, result, config);
-    std::cout << runResultJson(result, nullptr, 2) << std::endl;
+    std::cout << withPrepWall(runResultJson(result, nullptr, -1), prep_wall_s) << std::endl;
   });
 
   auto cfg = std::make_shared<RunArgs>();

@@ -92,7 +92,7 @@ void scan360(const TruthMap& truth, Cell from, double range, Mark& mark, double 
 class RDistance {
  public:
   static constexpr std::uint32_t kStraight = 70, kDiagonal = 99;
-  RDistance(const GridGeometry& g, const std::vector<std::uint8_t>& r) : g_(g), r_(r) {
+  RDistance(const GridGeometry& g, const BitMask& r) : g_(g), r_(r) {
     dist_.assign(r.size(), kInf);
     parent_.assign(r.size(), 255);
   }
@@ -166,7 +166,7 @@ class RDistance {
            r_[static_cast<std::size_t>(y) * g_.width + x];
   }
   const GridGeometry& g_;
-  const std::vector<std::uint8_t>& r_;
+  const BitMask& r_;
   std::vector<std::uint64_t> dist_;
   std::vector<std::uint8_t> parent_;
   std::vector<std::uint32_t> touched_;
@@ -544,7 +544,7 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
   ReachableObservable ro_local;
   const ReachableObservable* ro = nullptr;
   if (k <= 1) {
-    ro_shared = world.cachedReachable(start_fine, radius, range_m);
+    ro_shared = world.cachedReachable(start_fine, radius, range_m, /*with_witness=*/true);
     ro = ro_shared.get();
   } else {
     coarse = coarsen(world.truth, k);

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <utility>
 
+#include "grid/flood_fill.h"
 #include "sensor/beam_walk.h"
 #include "sim/world.h"
 
@@ -17,19 +19,15 @@ ReachableObservable emptyResult(const TruthMap& truth, double radius, double ran
   ReachableObservable r;
   r.cspace_radius_m = radius;
   r.max_range_m = range;
-  r.reachable.assign(truth.size(), 0);
-  r.observable.assign(truth.size(), 0);
+  r.reachable = BitMask(truth.size());
+  r.observable = BitMask(truth.size());
   r.witness.assign(truth.size(), ReachableObservable::kNone);
   return r;
 }
 
 void finish(const TruthMap& truth, ReachableObservable& r) {
-  r.reachable_cells = 0;
-  r.observable_cells = 0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    r.reachable_cells += r.reachable[i];
-    r.observable_cells += r.observable[i];
-  }
+  r.reachable_cells = r.reachable.count();
+  r.observable_cells = r.observable.count();
   const double res = truth.geometry().resolution;
   r.observable_area_m2 = static_cast<double>(r.observable_cells) * res * res;
 }
@@ -48,16 +46,17 @@ bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells) 
 namespace {
 
 // 1 where the knowledge map's rule holds on the truth: free, and no occupied centre within
-// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance' (the world's:
-// metres to the nearest occupied centre or the border, the border counting as a site) when
-// given, else by a distance transform.
+// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance2' (the
+// world's: squared cells to the nearest occupied centre or the border, the border counting
+// as a site, saturated at World::kClearance2Max) when given and the radius is below
+// saturation, else by a distance transform.
 std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius_m,
-                                     const Grid<float>* clearance) {
+                                     const Grid<std::uint16_t>* clearance2) {
   const GridGeometry& g = truth.geometry();
   const double rc = cspace_radius_m / g.resolution;
   const auto r2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
   std::vector<std::uint8_t> mask(truth.size(), 0);
-  if (!clearance) {
+  if (!clearance2 || r2 >= World::kClearance2Max) {
     std::vector<std::uint8_t> occ(truth.size());
     for (std::size_t i = 0; i < truth.size(); ++i) occ[i] = truth[i] == CellState::Occupied;
     const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, occ, false);
@@ -70,10 +69,9 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
     for (int x = 0; x < g.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * g.width + x;
       if (truth[i] != CellState::Free) continue;
-      // The squared distance in cells is an integer: exact from the float where it matters
-      // (near r2; beyond 2000 cells the test is plainly true).
-      const double c = (*clearance)[i] / g.resolution;
-      const auto d2 = static_cast<std::int64_t>(std::llround(std::min(c * c, 4e12)));
+      // Saturation (at more than r2) changes no outcome below: a saturated d2 is > r2, and
+      // so is every d2 it stands for, whichever branch each takes.
+      const std::int64_t d2 = (*clearance2)[i];
       const std::int64_t bx = std::min(x + 1, g.width - x), by = std::min(y + 1, g.height - y);
       const std::int64_t border2 = std::min(bx * bx, by * by);
       if (d2 < border2) {  // the nearest site is an occupied cell: d2 is the rule's distance
@@ -102,11 +100,11 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
 }
 
 std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m,
-                                      const Grid<float>* clearance) {
+                                      const Grid<std::uint16_t>* clearance2) {
   const GridGeometry& g = truth.geometry();
   std::vector<std::uint8_t> out(truth.size(), 0);
   if (!g.contains(start)) return out;
-  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance);
+  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance2);
   const double rc = cspace_radius_m / g.resolution;
   const int w = g.width, h = g.height;
   auto in = [&](int x, int y) {
@@ -131,25 +129,12 @@ std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double 
     if (best < 0) return out;
     start = seed;
   }
-  std::vector<std::uint32_t> stack{static_cast<std::uint32_t>(g.index(start))};
-  out[g.index(start)] = 1;
-  while (!stack.empty()) {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
-    const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !in(cx + dx, cy + dy)) continue;
-        // No corner cutting, as the planner's search.
-        if (dx != 0 && dy != 0 && (!in(cx + dx, cy) || !in(cx, cy + dy))) continue;
-        const std::size_t j = static_cast<std::size_t>(cy + dy) * w + (cx + dx);
-        if (out[j]) continue;
-        out[j] = 1;
-        stack.push_back(static_cast<std::uint32_t>(j));
-      }
-    }
-  }
+  // 8-connected without corner cutting (as the planner's search) is 4-connected: a diagonal
+  // step is allowed only when both cells beside it are in, and those two 4-steps make it.
+  std::vector<std::uint32_t> stack;
+  floodFillSpans(
+      w, h, g.index(start), false, [&](std::size_t j) { return ok[j] && !out[j]; },
+      [&](std::size_t j) { out[j] = 1; }, stack);
   return out;
 }
 
@@ -160,48 +145,142 @@ std::vector<std::uint8_t> reachableComponent(const TruthMap& truth, Cell start,
   return componentOf(truth, start, cspace_radius_m, nullptr);
 }
 
+namespace {
+
+// Remembers, per cell, the witness whose line of sight to it was tried last (and failed, or
+// the cell would be observable), so that the growth does not trace the same line again.
+// Direct-mapped and lossy: a cell whose entry was taken by another is traced again, which
+// gives the same answer, so the memo only saves work; it costs a fixed few MB instead of
+// 4 bytes a cell.
+class TriedMemo {
+ public:
+  explicit TriedMemo(std::size_t cells) {
+    std::size_t n = 1024;
+    while (n < cells / 8 && n < (std::size_t{1} << 20)) n <<= 1;
+    slots_.assign(n, Slot{ReachableObservable::kNone, ReachableObservable::kNone});
+    mask_ = n - 1;
+  }
+  // True if the line from 'w' to 'j' was tried already; else records that it is now.
+  bool testAndSet(std::uint32_t j, std::uint32_t w) {
+    Slot& s = slots_[(j * 0x9E3779B1u >> 7) & mask_];
+    if (s.cell == j && s.witness == w) return true;
+    s = {j, w};
+    return false;
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t cell, witness;
+  };
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+// A cell (its coordinates and index) with the cell of R that the growth carries to it.
+struct Carried {
+  int x, y;
+  std::uint32_t index, source;
+  // The source's coordinates and squared clearance (0 without clearances), carried along
+  // so that no entry looks them up again.
+  int sx, sy;
+  std::uint32_t source_c2;
+};
+
+// One bit per cell.
+class BitPlane {
+ public:
+  explicit BitPlane(std::size_t n) : words_((n + 63) / 64, 0) {}
+  bool get(std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
+  void set(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
+}  // namespace
+
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<float>* clearance) {
-  ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
+                                               const Grid<std::uint16_t>* clearance2,
+                                               bool keep_witness) {
+  ReachableObservable r;
+  r.cspace_radius_m = cspace_radius_m;
+  r.max_range_m = max_range_m;
   const GridGeometry& g = truth.geometry();
-  r.reachable = componentOf(truth, start, cspace_radius_m, clearance);
+  // Bytes while growing (the loops below read them cell by cell), bits in the result.
+  std::vector<std::uint8_t> reach = componentOf(truth, start, cspace_radius_m, clearance2);
+  std::vector<std::uint8_t> obs = reach;  // R is part of it
+  auto done = [&] {
+    r.reachable = BitMask(reach);
+    reach = {};
+    r.observable = BitMask(obs);
+    obs = {};
+    finish(truth, r);
+  };
+  if (keep_witness) r.witness.assign(truth.size(), ReachableObservable::kNone);
   const double range = max_range_m / g.resolution;
   bool any = false;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (!r.reachable[i]) continue;
+    if (!reach[i]) continue;
     any = true;
-    r.observable[i] = 1;
-    r.witness[i] = static_cast<std::uint32_t>(i);
+    if (keep_witness) r.witness[i] = static_cast<std::uint32_t>(i);
   }
   if (!any) {
-    finish(truth, r);
+    done();
     return r;
   }
+  const int w = g.width, h = g.height;
+  // lineOfSight(from, to), first by the clearances when given: every cell of the Bresenham
+  // line has its centre within half a cell of the segment, so within |to - from| + 1/2 of
+  // either end; when no occupied centre is that close to one end (a saturated clearance
+  // is a lower bound), the line is clear.
+  auto c2 = [&](std::size_t i) -> std::uint32_t { return clearance2 ? (*clearance2)[i] : 0u; };
+  auto visible = [&](Cell from, std::uint32_t from_c2, Cell to, std::size_t to_i) {
+    const double dx = to.x - from.x, dy = to.y - from.y;
+    const double dd = dx * dx + dy * dy;
+    if (dd > range * range) return false;
+    if (clearance2) {
+      const double reach = std::sqrt(dd) + 1.0;
+      const double reach2 = reach * reach;
+      if (from_c2 > reach2 || (*clearance2)[to_i] > reach2) return true;
+    }
+    return lineOfSight(truth, from, to, range);
+  };
+  // The cells accepted outside R, each with its witness, first in first out; a deque frees
+  // the entries taken as it goes.
+  struct Accepted {
+    std::uint32_t index, witness;
+  };
+  std::deque<Accepted> queue;
+  auto accept = [&](std::size_t j, std::uint32_t wit) {
+    obs[j] = 1;
+    if (keep_witness) r.witness[j] = wit;
+    queue.push_back({static_cast<std::uint32_t>(j), wit});
+  };
   // 1. Every free cell outside R is tried from a near cell of R: the one a breadth-first
   //    growth from R (8-connected, over free cells) carries to it. Along a wall that is about
   //    the foot of the perpendicular, which sees it. A cell any line of sight reaches is
   //    8-connected to R by that line's cells, so the growth reaches it.
-  std::vector<std::uint32_t> queue;
   {
-    std::vector<std::uint32_t> source(truth.size(), ReachableObservable::kNone);
-    std::vector<std::uint32_t> layer, next;
-    const int w = g.width, h = g.height;
+    BitPlane visited(truth.size());  // R and the cells the growth has carried a source to
+    std::vector<Carried> layer, next;
     auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
     // The seeds: R's cells with an 8-neighbour outside R.
     for (int y = 0; y < h; ++y) {
-      const std::uint8_t* row = &r.reachable[static_cast<std::size_t>(y) * w];
+      const std::uint8_t* row = &reach[static_cast<std::size_t>(y) * w];
       const std::uint8_t* up = y + 1 < h ? row + w : nullptr;
       const std::uint8_t* down = y > 0 ? row - w : nullptr;
       for (int x = 0; x < w; ++x) {
         if (!row[x]) continue;
         const std::size_t i = static_cast<std::size_t>(y) * w + x;
-        source[i] = static_cast<std::uint32_t>(i);
+        visited.set(i);
         const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
         bool edge = false;
         for (int xx = x0; xx <= x1 && !edge; ++xx)
           edge = !row[xx] || (up && !up[xx]) || (down && !down[xx]);
-        if (edge) layer.push_back(static_cast<std::uint32_t>(i));
+        if (edge)
+          layer.push_back(
+              {x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i), x, y, c2(i)});
       }
     }
     // The band outside R is about the C-space radius deep; deeper cells (behind openings) are
@@ -209,22 +288,17 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     const int depth = static_cast<int>(std::ceil(2.0 * cspace_radius_m / g.resolution)) + 2;
     for (int d = 0; d < depth && !layer.empty(); ++d) {
       next.clear();
-      for (const std::uint32_t c : layer) {
-        const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
-        const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      for (const Carried& c : layer) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = cx + dx, ny = cy + dy;
+            const int nx = c.x + dx, ny = c.y + dy;
             if (!inside(nx, ny)) continue;
             const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
-            if (source[j] != ReachableObservable::kNone || truth[j] != CellState::Free) continue;
-            source[j] = source[c];
-            next.push_back(static_cast<std::uint32_t>(j));
-            if (lineOfSight(truth, g.cellAt(source[c]), {nx, ny}, range)) {
-              r.observable[j] = 1;
-              r.witness[j] = source[c];
-              queue.push_back(static_cast<std::uint32_t>(j));
-            }
+            if (visited.get(j) || truth[j] != CellState::Free) continue;
+            visited.set(j);
+            next.push_back(
+                {nx, ny, static_cast<std::uint32_t>(j), c.source, c.sx, c.sy, c.source_c2});
+            if (visible({c.sx, c.sy}, c.source_c2, {nx, ny}, j)) accept(j, c.source);
           }
         }
       }
@@ -235,14 +309,9 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   //    to a cell c seen from w is tried from w (once per distinct w), then from the first cell
   //    of R met going from n through c and on (once per direction): through an opening this
   //    finds the viewpoints at the edge of the cone, which the nearest cells of R are not.
-  std::vector<std::uint32_t> tried(truth.size(), ReachableObservable::kNone);
-  std::vector<std::uint8_t> tried_dirs(truth.size(), 0);
+  TriedMemo tried(truth.size());
+  BitPlane tried_dirs(truth.size());
   const int far = static_cast<int>(std::ceil(range)) + 1;
-  auto accept = [&](std::size_t j, std::uint32_t w) {
-    r.observable[j] = 1;
-    r.witness[j] = w;
-    queue.push_back(static_cast<std::uint32_t>(j));
-  };
   // The 32 primitive steps (gcd 1) of at most 3 cells per axis, by angle.
   std::vector<std::pair<int, int>> dirs;
   for (int dy = -3; dy <= 3; ++dy)
@@ -263,46 +332,47 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
                      if (truth[i] == CellState::Occupied) return false;
                      const double ex = x - n.x, ey = y - n.y;
                      if (ex * ex + ey * ey > range * range) return false;
-                     if (r.reachable[i]) {
+                     if (reach[i]) {
                        found = static_cast<std::uint32_t>(i);
                        return false;
                      }
                      return true;
                    });
-      if (found != ReachableObservable::kNone && lineOfSight(truth, g.cellAt(found), n, range))
+      if (found != ReachableObservable::kNone && visible(g.cellAt(found), c2(found), n, g.index(n)))
         return found;
     }
     return ReachableObservable::kNone;
   };
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t c = queue[head];
-    const std::uint32_t w = r.witness[c];
-    const Cell cc = g.cellAt(c);
-    const Cell wc = g.cellAt(w);
+  while (!queue.empty()) {
+    const Accepted c = queue.front();
+    queue.pop_front();
+    const std::uint32_t wit = c.witness;
+    const Cell cc = g.cellAt(c.index);
+    const Cell wc = g.cellAt(wit);
+    const std::uint32_t wit_c2 = c2(wit);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const Cell n{cc.x + dx, cc.y + dy};
         if (!g.contains(n)) continue;
         const std::size_t j = g.index(n);
-        if (r.observable[j] || truth[j] != CellState::Free) continue;
-        if (tried[j] != w) {
-          tried[j] = w;
-          if (lineOfSight(truth, wc, n, range)) {
-            accept(j, w);
+        if (obs[j] || truth[j] != CellState::Free) continue;
+        if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
+          if (visible(wc, wit_c2, n, j)) {
+            accept(j, wit);
             continue;
           }
         }
         // Then, once per cell, walks from n to the first cell of R in 24 directions (the
         // primitive steps up to 3 cells), the one through c first.
-        if (tried_dirs[j]) continue;
-        tried_dirs[j] = 1;
+        if (tried_dirs.get(j)) continue;
+        tried_dirs.set(j);
         const std::uint32_t found = walkToReachable(n, -dx, -dy);
         if (found != ReachableObservable::kNone) accept(j, found);
       }
     }
   }
-  finish(truth, r);
+  done();
   return r;
 }
 
@@ -310,7 +380,7 @@ ReachableObservable bruteForceReachableObservable(const TruthMap& truth, Cell st
                                                   double cspace_radius_m, double max_range_m) {
   ReachableObservable r = emptyResult(truth, cspace_radius_m, max_range_m);
   const GridGeometry& g = truth.geometry();
-  r.reachable = reachableComponent(truth, start, cspace_radius_m);
+  r.reachable = BitMask(reachableComponent(truth, start, cspace_radius_m));
   const double range = max_range_m / g.resolution;
   std::vector<std::uint32_t> sources;
   for (std::size_t i = 0; i < truth.size(); ++i)
@@ -320,7 +390,7 @@ ReachableObservable bruteForceReachableObservable(const TruthMap& truth, Cell st
     const Cell c = g.cellAt(i);
     for (const std::uint32_t s : sources) {
       if (lineOfSight(truth, g.cellAt(s), c, range)) {
-        r.observable[i] = 1;
+        r.observable.set(i);
         r.witness[i] = s;
         break;
       }

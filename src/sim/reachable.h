@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid/bit_mask.h"
 #include "grid/grid.h"
 
 namespace exsim {
@@ -21,17 +22,18 @@ struct ReachableObservable {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   double cspace_radius_m = 0.0;
   double max_range_m = 0.0;
-  /// 1 on the cells of R.
-  std::vector<std::uint8_t> reachable;
-  /// 1 on the reachable observable cells (R is part of it).
-  std::vector<std::uint8_t> observable;
-  /// Per observable cell, a cell of R that sees it (itself on R); kNone elsewhere.
+  /// The cells of R.
+  BitMask reachable;
+  /// The reachable observable cells (R is part of it).
+  BitMask observable;
+  /// Per observable cell, a cell of R that sees it (itself on R); kNone elsewhere. Empty
+  /// when computed without witnesses (runs need none: 4 bytes a cell).
   std::vector<std::uint32_t> witness;
   std::size_t reachable_cells = 0;
   std::size_t observable_cells = 0;
   double observable_area_m2 = 0.0;
   /// True if 'index' is a cell of R.
-  bool isReachable(std::size_t index) const { return reachable[index] != 0; }
+  bool isReachable(std::size_t index) const { return reachable[index]; }
 };
 
 /// Below this share of the start's free component the reachable observable area is "much
@@ -43,11 +45,13 @@ inline constexpr double kSmallReachableShare = 0.8;
 bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells);
 
 /// The reachable component of 'start' and what it sees (above). Empty (no cell) when no cell
-/// within twice the radius of the start is in C-space. 'clearance' (World::clearance of
-/// 'truth', optional) saves a distance transform.
+/// within twice the radius of the start is in C-space. 'clearance2' (World::clearance2 of
+/// 'truth', optional) saves a distance transform; 'keep_witness' false leaves 'witness'
+/// empty (the rest is the same).
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<float>* clearance = nullptr);
+                                               const Grid<std::uint16_t>* clearance2 = nullptr,
+                                               bool keep_witness = true);
 
 /// The same by brute force (every cell of R against every free cell in range): for tests on
 /// small maps only.

@@ -133,29 +133,31 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
                          start.x, start.y));
   }
   dt_ = scanner_.beamPeriod();
-  start_component_ = world_->component.at(sc);
-  start_component_size_ = world_->component_size[static_cast<std::size_t>(start_component_)];
   progress_anchor_ = {start.x, start.y};
-  in_start_component_.resize(world_->component.size());
-  for (std::size_t i = 0; i < in_start_component_.size(); ++i)
-    in_start_component_[i] = world_->component[i] == start_component_ ? 1 : 0;
+  // The start's component and the reachable observable cells are the world's (shared by
+  // every run from that component); a run with an exploration area keeps its own copies,
+  // cut to the area.
+  start_component_ = world_->cachedComponent(sc);
+  start_component_size_ = start_component_->size;
+  in_start_component_ = &start_component_->mask;
+  reachable_ =
+      world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
+  in_observable_ = &reachable_->observable;
+  observable_size_ = reachable_->observable_cells;
   // The exploration area: goals only inside, coverage counted inside.
   if (const std::vector<Vec2> area = config_.exploration.areaPolygon(); !area.empty()) {
     in_area_ = polygonMask(g, area);
-    start_component_size_ = 0;
-    for (std::size_t i = 0; i < in_start_component_.size(); ++i) {
-      in_start_component_[i] &= in_area_[i];
-      start_component_size_ += in_start_component_[i];
-    }
     goal_allowed_ = in_area_;
+    const BitMask in_area(in_area_);
+    own_component_ = start_component_->mask;
+    own_component_ &= in_area;
+    own_observable_ = reachable_->observable;
+    own_observable_ &= in_area;
+    start_component_size_ = own_component_.count();
+    observable_size_ = own_observable_.count();
+    in_start_component_ = &own_component_;
+    in_observable_ = &own_observable_;
   }
-  reachable_ =
-      world_->cachedReachable(sc, config_.mapping().robot_radius_m, config_.scanner.max_range_m);
-  in_observable_ = reachable_->observable;
-  if (!in_area_.empty()) {
-    for (std::size_t i = 0; i < in_observable_.size(); ++i) in_observable_[i] &= in_area_[i];
-  }
-  for (const std::uint8_t o : in_observable_) observable_size_ += o;
   metrics_.reachable_area_m2 = static_cast<double>(observable_size_) * g.resolution * g.resolution;
   // The run's random generator (random selectors, sampled candidates): from the strategy's
   // seed parameter, if it has one, and the start pose, so that each start draws anew.
@@ -179,13 +181,17 @@ Simulation::Simulation(std::shared_ptr<const World> world, const SimConfig& conf
                     static_cast<std::size_t>(knowledge_.blocksY());
     component_free_in_block_.assign(nb, 0);
     observable_in_block_.assign(nb, 0);
+    // Each block's cells on each row are one range of bits.
     for (int y = 0; y < g.height; ++y) {
-      for (int x = 0; x < g.width; ++x) {
-        const std::size_t b =
-            static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX()) +
-            static_cast<std::size_t>(x / side);
-        component_free_in_block_[b] += in_start_component_[g.index({x, y})];
-        observable_in_block_[b] += in_observable_[g.index({x, y})];
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width);
+      std::size_t b =
+          static_cast<std::size_t>(y / side) * static_cast<std::size_t>(knowledge_.blocksX());
+      for (int x0 = 0; x0 < g.width; x0 += side, ++b) {
+        const std::size_t lo = row + static_cast<std::size_t>(x0);
+        const std::size_t hi = row + static_cast<std::size_t>(std::min(g.width, x0 + side));
+        component_free_in_block_[b] +=
+            static_cast<std::uint32_t>(in_start_component_->countRange(lo, hi));
+        observable_in_block_[b] += static_cast<std::uint32_t>(in_observable_->countRange(lo, hi));
       }
     }
   }
@@ -281,7 +287,7 @@ std::string Simulation::diagnoseStuck() {
   if (planStart().x < 0) {
     // How much room the truth gives the robot here, by its clearance (the truth is known to
     // the simulation, not to the robot): the C-space needs more than the body.
-    const double clearance = g.contains(robot) ? world_->clearance.at(robot) : 0.0;
+    const double clearance = g.contains(robot) ? world_->exactClearanceM(robot) : 0.0;
     const double reach_m = startSearchRadiusCells(knowledge_, config_.search) * g.resolution;
     return fmt("the robot is outside the C-space: no known free cell within %.2f m keeps "
                "%.2f m from every known obstacle",
@@ -787,8 +793,8 @@ bool Simulation::step() {
                                              pose_.theta + scanner_.beamAngle(beam_index_),
                                              config_.scanner, &newly_free_);
     for (const std::uint32_t i : newly_free_) {
-      known_free_in_component_ += in_start_component_[i];
-      known_free_observable_ += in_observable_[i];
+      known_free_in_component_ += in_start_component_->bit(i);
+      known_free_observable_ += in_observable_->bit(i);
     }
     updateCoverageLevels();
     if (r.changed > 0) last_progress_s_ = time_s_;

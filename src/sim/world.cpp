@@ -1,11 +1,13 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "grid/error.h"
+#include "grid/flood_fill.h"
 
 namespace exsim {
 
@@ -42,42 +44,69 @@ void distanceTransform1d(const double* f, int n, double* d, int* v, double* z) {
 
 }  // namespace
 
+namespace {
+
+// The squared distance transform of squaredDistanceTransform, written into 'out' (one float
+// per cell), with 'is_site(i)' telling the sites. The same values as the separable
+// Felzenszwalb-Huttenlocher transform over a grid padded by one border cell, in one float
+// per cell plus a row of scratch: the column pass is exact integer arithmetic (the distance
+// to the nearest site above or below, which is what the 1D envelope of 0/infinity inputs
+// gives), stored as the distance itself (below 2^24, exact in a float); the row pass runs
+// the same 1D envelope in doubles over the same values as the padded grid's rows.
+template <typename IsSite>
+void squaredDistanceTransformInto(int width, int height, IsSite is_site, bool border_is_site,
+                                  std::vector<float>& out) {
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const float none = std::numeric_limits<float>::infinity();
+  out.assign(n, none);
+  // Columns, upwards then downwards: the distance in cells to the nearest site of the column
+  // (the border one cell beyond the grid, if it is a site).
+  {
+    std::vector<float> run(static_cast<std::size_t>(width), border_is_site ? 0.0f : none);
+    for (int y = 0; y < height; ++y) {
+      float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+      for (int x = 0; x < width; ++x) {
+        run[x] = is_site(static_cast<std::size_t>(y) * width + x) ? 0.0f : run[x] + 1.0f;
+        row[x] = run[x];
+      }
+    }
+    std::fill(run.begin(), run.end(), border_is_site ? 0.0f : none);
+    for (int y = height - 1; y >= 0; --y) {
+      float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+      for (int x = 0; x < width; ++x) {
+        run[x] = row[x] == 0.0f ? 0.0f : run[x] + 1.0f;
+        row[x] = std::min(row[x], run[x]);
+      }
+    }
+  }
+  // Rows: the padded row is [border site] row [border site] when the border is a site.
+  const int pad = border_is_site ? 1 : 0;
+  const int w = width + 2 * pad;
+  const double big = 1e30;  // a column with no site, as the padded transform had it
+  std::vector<double> f(static_cast<std::size_t>(w)), d(static_cast<std::size_t>(w)),
+      z(static_cast<std::size_t>(w) + 1);
+  std::vector<int> v(static_cast<std::size_t>(w));
+  for (int y = 0; y < height; ++y) {
+    float* row = &out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width)];
+    if (pad) f[0] = f[static_cast<std::size_t>(w) - 1] = 0.0;
+    for (int x = 0; x < width; ++x) {
+      const double c = row[x];
+      f[static_cast<std::size_t>(x + pad)] = c == static_cast<double>(none) ? big : c * c;
+    }
+    distanceTransform1d(f.data(), w, d.data(), v.data(), z.data());
+    for (int x = 0; x < width; ++x)
+      row[x] = static_cast<float>(d[static_cast<std::size_t>(x + pad)]);
+  }
+}
+
+}  // namespace
+
 std::vector<float> squaredDistanceTransform(int width, int height,
                                             const std::vector<std::uint8_t>& is_site,
                                             bool border_is_site) {
-  // Pad by one cell so the border can act as a site without special cases.
-  const int pad = border_is_site ? 1 : 0;
-  const int w = width + 2 * pad, h = height + 2 * pad;
-  const double big = 1e30;
-  std::vector<double> g(static_cast<std::size_t>(w) * h, big);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const int ix = x - pad, iy = y - pad;
-      const bool inside = ix >= 0 && iy >= 0 && ix < width && iy < height;
-      const bool site = inside ? is_site[static_cast<std::size_t>(iy) * width + ix] != 0 : true;
-      g[static_cast<std::size_t>(y) * w + x] = site ? 0.0 : big;
-    }
-  }
-  const int n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  for (int x = 0; x < w; ++x) {  // columns
-    for (int y = 0; y < h; ++y) f[y] = g[static_cast<std::size_t>(y) * w + x];
-    distanceTransform1d(f.data(), h, d.data(), v.data(), z.data());
-    for (int y = 0; y < h; ++y) g[static_cast<std::size_t>(y) * w + x] = d[y];
-  }
-  for (int y = 0; y < h; ++y) {  // rows
-    double* row = &g[static_cast<std::size_t>(y) * w];
-    std::copy(row, row + w, f.begin());
-    distanceTransform1d(f.data(), w, d.data(), v.data(), z.data());
-    std::copy(d.begin(), d.begin() + w, row);
-  }
-  std::vector<float> out(static_cast<std::size_t>(width) * height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x)
-      out[static_cast<std::size_t>(y) * width + x] =
-          (float)g[static_cast<std::size_t>(y + pad) * w + x + pad];
-  }
+  std::vector<float> out;
+  squaredDistanceTransformInto(
+      width, height, [&](std::size_t i) { return is_site[i] != 0; }, border_is_site, out);
   return out;
 }
 
@@ -89,42 +118,38 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   world->name = std::move(name);
   world->source = std::move(source);
   const GridGeometry& g = truth.geometry();
-  world->component = Grid<std::int32_t>(g, -1);
-  // 4-connected labelling: a diagonal between two wall cells is not a way through.
-  std::vector<std::uint32_t> stack;
-  std::int32_t label = 0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (truth[i] != CellState::Free || world->component[i] != -1) continue;
-    std::size_t count = 0;
-    stack.push_back(static_cast<std::uint32_t>(i));
-    world->component[i] = label;
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      ++count;
-      const int x = static_cast<int>(c % static_cast<std::uint32_t>(g.width));
-      const int y = static_cast<int>(c / static_cast<std::uint32_t>(g.width));
-      const Cell nbr[4] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
-      for (const Cell& n : nbr) {
-        if (!g.contains(n)) continue;
-        const std::size_t j = g.index(n);
-        if (truth[j] == CellState::Free && world->component[j] == -1) {
-          world->component[j] = label;
-          stack.push_back(static_cast<std::uint32_t>(j));
-        }
-      }
-    }
-    world->component_size.push_back(count);
-    ++label;
-  }
-  std::vector<std::uint8_t> site(truth.size());
-  for (std::size_t i = 0; i < truth.size(); ++i) site[i] = truth[i] == CellState::Occupied;
-  const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, site, true);
-  world->clearance = Grid<float>(g, 0.0f);
+  // The squared distances are whole numbers, exact in the float below 2^24.
+  std::vector<float> d2;
+  squaredDistanceTransformInto(
+      g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
+  std::vector<std::uint16_t> c2(d2.size());
   for (std::size_t i = 0; i < d2.size(); ++i)
-    world->clearance[i] = static_cast<float>(std::sqrt(d2[i]) * g.resolution);
+    c2[i] = static_cast<std::uint16_t>(std::min(d2[i], static_cast<float>(kClearance2Max)));
+  d2 = {};
+  world->clearance2 = Grid<std::uint16_t>(g, std::move(c2));
   world->truth = std::move(truth);
   return world;
+}
+
+std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
+  const GridGeometry& g = truth.geometry();
+  if (!g.contains(cell) || truth.at(cell) != CellState::Free) return nullptr;
+  const std::size_t ci = g.index(cell);
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  for (const auto& c : components_) {
+    if (c->mask[ci]) return c;
+  }
+  auto c = std::make_shared<FreeComponent>();
+  c->mask = BitMask(truth.size());
+  // 4-connected: a diagonal between two wall cells is not a way through.
+  std::vector<std::uint32_t> stack;
+  const std::size_t count = floodFillSpans(
+      g.width, g.height, ci, false,
+      [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; },
+      [&](std::size_t j) { c->mask.set(j); }, stack);
+  c->size = count;
+  components_.push_back(c);
+  return c;
 }
 
 bool World::discSurelyClear(Vec2 center, double radius_m) const {
@@ -135,10 +160,30 @@ bool World::discSurelyClear(Vec2 center, double radius_m) const {
   // (or one beyond the border) within res / sqrt 2 of that cell's centre: with clearance -
   // sqrt 2 res >= radius, no such square comes nearer than the radius, and an overlap needs
   // strictly nearer. The float clearance is trusted to 1 um.
-  return clearance.at(c) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
+  // A saturated clearance is a lower bound: false then says nothing, as it may anyway.
+  return clearanceM(g.index(c)) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
 }
 
-const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) const {
+float World::exactClearanceM(Cell cell) const {
+  const GridGeometry& g = truth.geometry();
+  const std::uint16_t s = clearance2.at(cell);
+  if (s < kClearance2Max) return clearanceFromSquared(s);
+  // The nearest site: a cell just beyond the border, or an occupied cell within that.
+  const std::int64_t bx = std::min(cell.x + 1, g.width - cell.x);
+  const std::int64_t by = std::min(cell.y + 1, g.height - cell.y);
+  std::int64_t best = std::min(bx * bx, by * by);
+  const auto reach = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(best))));
+  for (int y = std::max(0, cell.y - reach); y <= std::min(g.height - 1, cell.y + reach); ++y) {
+    for (int x = std::max(0, cell.x - reach); x <= std::min(g.width - 1, cell.x + reach); ++x) {
+      if (truth.at({x, y}) != CellState::Occupied) continue;
+      const std::int64_t dx = x - cell.x, dy = y - cell.y;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+  }
+  return clearanceFromSquared(static_cast<double>(best));
+}
+
+const CellSet& World::cachedStartCandidates(double radius_m) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   auto it = candidates_.find(radius_m);
   if (it == candidates_.end())
@@ -148,66 +193,122 @@ const std::vector<std::uint32_t>& World::cachedStartCandidates(double radius_m) 
 
 std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
                                                                   double cspace_radius_m,
-                                                                  double max_range_m) const {
+                                                                  double max_range_m,
+                                                                  bool with_witness) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   const GridGeometry& g = truth.geometry();
   const std::size_t si = g.contains(start) ? g.index(start) : 0;
-  for (const auto& r : reachable_) {
+  std::shared_ptr<const ReachableObservable>* slot = nullptr;
+  for (auto& r : reachable_) {
     if (r->cspace_radius_m == cspace_radius_m && r->max_range_m == max_range_m &&
-        g.contains(start) && r->reachable[si])
-      return r;
+        g.contains(start) && r->reachable[si]) {
+      if (!with_witness || !r->witness.empty()) return r;
+      slot = &r;  // the same sets, now with witnesses: replaces the entry
+      break;
+    }
   }
-  auto r = std::make_shared<const ReachableObservable>(
-      computeReachableObservable(truth, start, cspace_radius_m, max_range_m, &clearance));
+  auto r = std::make_shared<const ReachableObservable>(computeReachableObservable(
+      truth, start, cspace_radius_m, max_range_m, &clearance2, with_witness));
   // A start off C-space gets its own entry (its component may be found from another start).
-  reachable_.push_back(r);
+  if (slot)
+    *slot = r;
+  else
+    reachable_.push_back(r);
   return r;
 }
 
-std::vector<std::uint32_t> startCandidates(const World& world, double radius_m) {
+CellSet::CellSet(std::size_t cells) : cells_(cells), words_((cells + 63) / 64, 0) {}
+
+void CellSet::finish() {
+  before_.assign((words_.size() + kWordsPerCount - 1) / kWordsPerCount, 0);
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < words_.size(); ++k) {
+    if (k % kWordsPerCount == 0) before_[k / kWordsPerCount] = static_cast<std::uint32_t>(n);
+    n += static_cast<std::size_t>(std::popcount(words_[k]));
+  }
+  size_ = n;
+}
+
+std::uint32_t CellSet::operator[](std::size_t k) const {
+  // The last group with fewer than k + 1 cells before it holds the k-th.
+  const auto it = std::upper_bound(before_.begin(), before_.end(), static_cast<std::uint32_t>(k));
+  std::size_t word = static_cast<std::size_t>(it - before_.begin() - 1) * kWordsPerCount;
+  std::size_t left = k - before_[word / kWordsPerCount];
+  for (;; ++word) {
+    const auto c = static_cast<std::size_t>(std::popcount(words_[word]));
+    if (left < c) break;
+    left -= c;
+  }
+  std::uint64_t bits = words_[word];
+  for (; left > 0; --left) bits &= bits - 1;  // drops the lowest set bits
+  return static_cast<std::uint32_t>(word * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+}
+
+void CellSet::Iterator::skip() {
+  while (i_ < set_->cells_) {
+    const std::uint64_t rest = set_->words_[i_ >> 6] >> (i_ & 63);
+    if (rest != 0) {
+      i_ += static_cast<std::size_t>(std::countr_zero(rest));
+      return;
+    }
+    i_ = (i_ | 63) + 1;
+  }
+  i_ = set_->cells_;
+}
+
+CellSet startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
-  std::vector<std::int32_t> region(world.truth.size(), -1);
-  std::vector<std::size_t> sizes;
+  const std::size_t n = world.truth.size();
+  // clearance > radius, as the float clearance says it: the clearance grows with the squared
+  // distance, so that is a squared distance of at least 'need'. Past saturation (robots
+  // over 255 cells wide) the exact clearances are computed again for this.
+  std::uint32_t lo = 0, hi = World::kClearance2Max + 1u;  // the first passing value in [lo, hi]
+  while (lo < hi) {
+    const std::uint32_t mid = (lo + hi) / 2;
+    if (world.clearanceFromSquared(mid) > radius_m)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  const std::uint32_t need = lo;
+  std::vector<float> exact;
+  if (need > World::kClearance2Max) {
+    squaredDistanceTransformInto(
+        g.width, g.height, [&](std::size_t i) { return world.truth[i] == CellState::Occupied; },
+        true, exact);
+  }
+  auto ok = [&](std::size_t i) {
+    return exact.empty() ? world.clearance2[i] >= need
+                         : world.clearanceFromSquared(exact[i]) > radius_m;
+  };
+  // The 8-connected regions of the cells that pass, by flood fill. The first pass only
+  // measures them (a bit per cell marks the cells met) and keeps the first largest, by its
+  // first cell; the second fills that one again into the result.
   std::vector<std::uint32_t> stack;
-  auto ok = [&](std::size_t i) { return world.clearance[i] > radius_m; };
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    if (!ok(i) || region[i] != -1) continue;
-    const auto label = static_cast<std::int32_t>(sizes.size());
-    std::size_t count = 0;
-    region[i] = label;
-    stack.push_back(static_cast<std::uint32_t>(i));
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      ++count;
-      const Cell cc = g.cellAt(c);
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell n{cc.x + dx, cc.y + dy};
-          if ((dx == 0 && dy == 0) || !g.contains(n)) continue;
-          const std::size_t j = g.index(n);
-          if (region[j] == -1 && ok(j)) {
-            region[j] = label;
-            stack.push_back(static_cast<std::uint32_t>(j));
-          }
-        }
+  auto flood = [&](std::size_t seed, CellSet& mark) {
+    return floodFillSpans(
+        g.width, g.height, seed, true, [&](std::size_t j) { return !mark.contains(j) && ok(j); },
+        [&](std::size_t j) { mark.insert(j); }, stack);
+  };
+  std::size_t best_size = 0, best_seed = 0;
+  {
+    CellSet seen(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!ok(i) || seen.contains(i)) continue;
+      const std::size_t count = flood(i, seen);
+      if (count > best_size) {
+        best_size = count;
+        best_seed = i;
       }
     }
-    sizes.push_back(count);
   }
-  std::vector<std::uint32_t> out;
-  if (sizes.empty()) return out;
-  const auto best =
-      static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  out.reserve(sizes[static_cast<std::size_t>(best)]);
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    if (region[i] == best) out.push_back(static_cast<std::uint32_t>(i));
-  }
+  CellSet out(n);
+  if (best_size > 0) flood(best_seed, out);
+  out.finish();
   return out;
 }
 
-Pose2 drawStart(const World& world, const std::vector<std::uint32_t>& candidates,
-                std::uint64_t seed) {
+Pose2 drawStart(const World& world, const CellSet& candidates, std::uint64_t seed) {
   if (candidates.empty()) {
     throw InputError("map '" + world.name +
                      "': no free cell has room for the robot, cannot place a start");

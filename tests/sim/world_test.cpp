@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -48,19 +49,80 @@ TEST(World, ComponentsAreFourConnected) {
   for (int y = 0; y < 10; ++y) t.at({5, y}) = CellState::Occupied;
   t.at({5, 4}) = CellState::Free;  // a real 4-connected gap joins them
   auto w1 = World::prepare("t", "test", t);
-  EXPECT_EQ(w1->component_size.size(), 1u);
+  EXPECT_EQ(w1->cachedComponent({1, 1})->size, 8u * (4u + 3u) + 1u);
+  EXPECT_EQ(w1->cachedComponent({1, 1}), w1->cachedComponent({7, 7}));  // shared
   t.at({5, 4}) = CellState::Occupied;
   auto w2 = World::prepare("t", "test", t);
-  ASSERT_EQ(w2->component_size.size(), 2u);
   // Inner columns 1..4 and 6..8 of rows 1..8.
-  EXPECT_EQ(w2->component_size[0] + w2->component_size[1], 8u * (4u + 3u));
+  const auto left = w2->cachedComponent({1, 1}), right = w2->cachedComponent({7, 7});
+  ASSERT_NE(left, right);
+  EXPECT_EQ(left->size, 8u * 4u);
+  EXPECT_EQ(right->size, 8u * 3u);
+  EXPECT_TRUE(left->mask[t.geometry().index({4, 8})]);
+  EXPECT_FALSE(left->mask[t.geometry().index({6, 1})]);
+  EXPECT_EQ(w2->cachedComponent({5, 4}), nullptr);  // occupied
+}
+
+TEST(World, ComponentsMatchACellByCellFlood) {
+  std::mt19937_64 rng(11);
+  TruthMap t = exsim_test::walledRoom(60, 40, 0.05);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (rng() % 3 == 0) t[i] = CellState::Occupied;
+  auto w = World::prepare("t", "test", t);
+  const GridGeometry& g = t.geometry();
+  for (std::size_t s = 0; s < t.size(); s += 7) {
+    if (t[s] != CellState::Free) continue;
+    std::vector<std::uint8_t> seen(t.size(), 0);
+    std::vector<Cell> stack{g.cellAt(s)};
+    seen[s] = 1;
+    std::size_t n = 0;
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      ++n;
+      for (const Cell d :
+           {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
+        if (!g.contains(d) || t.at(d) != CellState::Free || seen[g.index(d)]) continue;
+        seen[g.index(d)] = 1;
+        stack.push_back(d);
+      }
+    }
+    const auto comp = w->cachedComponent(g.cellAt(s));
+    ASSERT_EQ(comp->size, n);
+    ASSERT_EQ(comp->mask, BitMask(seen));
+  }
 }
 
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(21, 11, 0.05));
-  EXPECT_NEAR(w->clearance.at({10, 5}), 5 * 0.05, 1e-6);
-  EXPECT_NEAR(w->clearance.at({1, 1}), 0.05, 1e-6);
-  EXPECT_EQ(w->clearance.at({0, 0}), 0.0f);
+  const GridGeometry& g = w->truth.geometry();
+  EXPECT_NEAR(w->clearanceM(g.index({10, 5})), 5 * 0.05, 1e-6);
+  EXPECT_NEAR(w->clearanceM(g.index({1, 1})), 0.05, 1e-6);
+  EXPECT_EQ(w->clearanceM(g.index({0, 0})), 0.0f);
+  EXPECT_EQ(w->clearance2.at({10, 5}), 25);
+}
+
+TEST(World, SaturatedClearanceIsALowerBoundAndExactOnDemand) {
+  // An open 700 x 700 room at 1 cm: its middle is 349 cells from the walls.
+  auto open = World::prepare("t", "test", exsim_test::walledRoom(700, 700, 0.01));
+  const Cell mid{350, 350};
+  EXPECT_EQ(open->clearance2.at(mid), World::kClearance2Max);
+  EXPECT_NEAR(open->exactClearanceM(mid), 349 * 0.01, 1e-6);
+  EXPECT_LE(open->clearanceM(open->truth.geometry().index(mid)), open->exactClearanceM(mid));
+  EXPECT_NEAR(open->exactClearanceM({5, 350}), 5 * 0.01, 1e-6);
+  // Start candidates past saturation (a 3 m robot) are exact all the same.
+  const auto cand = startCandidates(*open, 3.0);
+  ASSERT_FALSE(cand.empty());
+  const GridGeometry& g = open->truth.geometry();
+  std::size_t expected = 0;
+  for (int y = 0; y < 700; y += 7) {
+    for (int x = 0; x < 700; x += 7) {
+      const bool pass = open->exactClearanceM({x, y}) > 3.0;
+      expected += pass;
+      ASSERT_EQ(cand.contains(g.index({x, y})), pass) << x << "," << y;
+    }
+  }
+  EXPECT_GT(expected, 0u);
 }
 
 TEST(World, DiscSurelyClearOnlyWhenTheDiscTouchesNothing) {
@@ -87,12 +149,48 @@ TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(200, 120, 0.05));
   const auto cand = startCandidates(*w, 0.38);
   ASSERT_FALSE(cand.empty());
-  for (const auto c : cand) EXPECT_GT(w->clearance[c], 0.38f);
+  for (const auto c : cand) EXPECT_GT(w->clearanceM(c), 0.38f);
   const Pose2 a = drawStart(*w, cand, 42), b = drawStart(*w, cand, 42), c = drawStart(*w, cand, 43);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
   EXPECT_GT(a.theta, -M_PI);
   EXPECT_LE(a.theta, M_PI);
+}
+
+TEST(StartPoses, CellSetFindsTheKthCell) {
+  std::mt19937_64 rng(5);
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{63}, std::size_t{512}, std::size_t{1000}, std::size_t{5000}}) {
+    CellSet set(n);
+    std::vector<std::uint32_t> cells;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (rng() % 3 != 0) continue;
+      set.insert(i);
+      cells.push_back(static_cast<std::uint32_t>(i));
+    }
+    set.finish();
+    ASSERT_EQ(set.size(), cells.size());
+    EXPECT_EQ(std::vector<std::uint32_t>(set.begin(), set.end()), cells);
+    for (std::size_t k = 0; k < cells.size(); ++k) ASSERT_EQ(set[k], cells[k]) << n << " " << k;
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(set.contains(i), std::binary_search(cells.begin(), cells.end(), i));
+  }
+}
+
+TEST(BitMaskTest, CountRangeCountsTheSetCells) {
+  std::mt19937_64 rng(9);
+  const std::size_t n = 1000;
+  std::vector<std::uint8_t> bytes(n);
+  for (auto& b : bytes) b = rng() % 2;
+  const BitMask mask(bytes);
+  for (int k = 0; k < 2000; ++k) {
+    std::size_t lo = rng() % (n + 1), hi = rng() % (n + 1);
+    if (lo > hi) std::swap(lo, hi);
+    std::size_t expected = 0;
+    for (std::size_t i = lo; i < hi; ++i) expected += bytes[i];
+    ASSERT_EQ(mask.countRange(lo, hi), expected) << lo << " " << hi;
+  }
+  EXPECT_EQ(mask.countRange(0, n), mask.count());
 }
 
 TEST(StartPoses, LargestRegionOnly) {
