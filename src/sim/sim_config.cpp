@@ -175,25 +175,51 @@ ParameterList describeParameters(SimConfig& c) {
   return out;
 }
 
+namespace {
+
+// Settings applied one after the other to one config. The parameter list (some 150 keys with
+// their docs) is described once, on the first key that needs it, not once per setting: its
+// pointers stay valid, since a setting only writes through them and a scanner preset assigns
+// the scanner in place. Loading a config of N keys was O(N^2) in building that list.
+class SettingApplier {
+ public:
+  explicit SettingApplier(SimConfig& config) : config_(config) {}
+
+  void apply(const std::string& key, const std::string& value, const std::string& where) {
+    if (key == "scanner.preset") {
+      config_.scanner = scannerPreset(value);
+      return;
+    }
+    if (key == "exploration.area") (void)parseArea(value, where);
+    if (!described_) {
+      params_ = describeParameters(config_);
+      described_ = true;
+    }
+    setParameter(params_, key, value, where);
+  }
+
+ private:
+  SimConfig& config_;
+  ParameterList params_;
+  bool described_ = false;
+};
+
+}  // namespace
+
 void applySetting(SimConfig& config, const std::string& key, const std::string& value,
                   const std::string& where) {
-  if (key == "scanner.preset") {
-    config.scanner = scannerPreset(value);
-    return;
-  }
-  if (key == "exploration.area") (void)parseArea(value, where);
-  const ParameterList params = describeParameters(config);
-  setParameter(params, key, value, where);
+  SettingApplier(config).apply(key, value, where);
 }
 
 void applySettings(SimConfig& config, const std::vector<std::string>& key_values) {
+  SettingApplier applier(config);
   for (const auto& kv : key_values) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError("--set '" + kv +
                        "': expected key=value, e.g. robot.max_wheel_speed_mps=0.8");
     }
-    applySetting(config, kv.substr(0, eq), kv.substr(eq + 1), "--set");
+    applier.apply(kv.substr(0, eq), kv.substr(eq + 1), "--set");
   }
 }
 
@@ -224,9 +250,10 @@ std::string areaText(const YAML::Node& seq, const std::string& where) {
   return text;
 }
 
-// More settings than any config has keys many times over: the sign of aliases repeating a
-// section inside itself (a "billion laughs" file), which would expand without end.
-constexpr std::size_t kMaxSettings = 10000;
+// More settings than any config has keys many times over (it has under 100): the sign of
+// aliases repeating a section inside itself (a "billion laughs" file), which would expand
+// without end. (10000 until the fuzz campaign: every mutated bomb flattened 10000 nodes.)
+constexpr std::size_t kMaxSettings = 1000;
 // Settings nest two levels deep (scanner.preset); an alias inside the section it names
 // (a: &a {b: *a}) nests without end, and would overflow the stack first.
 constexpr int kMaxDepth = 8;
@@ -296,13 +323,14 @@ void loadConfigYaml(SimConfig& config, const std::string& text, const std::strin
   std::size_t visited = 0;
   flatten(filtered, "", where, entries, visited);
   // A preset resets the scanner, so it must come before any other scanner key.
+  SettingApplier applier(config);
   for (const auto& [key, node] : entries) {
-    if (key == "scanner.preset") applySetting(config, key, node.as<std::string>(), where);
+    if (key == "scanner.preset") applier.apply(key, node.as<std::string>(), where);
   }
   for (const auto& [key, node] : entries) {
     if (key == "scanner.preset") continue;
     const std::string at = where + ":" + std::to_string(node.Mark().line + 1);
-    applySetting(config, key, node.as<std::string>(), at);
+    applier.apply(key, node.as<std::string>(), at);
   }
 }
 

@@ -39,7 +39,7 @@ TEST(SimConfigYaml, AnAliasBombIsRefusedNotExpanded) {
   for (const char* leaf : {"{a: 1, b: 2}", "{}"}) {
     const std::string e = loadError(aliasBomb(leaf));
     EXPECT_NE(e.find("c.yaml:"), std::string::npos) << e;
-    EXPECT_NE(e.find("more than 10000 settings"), std::string::npos) << e;
+    EXPECT_NE(e.find("more than 1000 settings"), std::string::npos) << e;
   }
 }
 
