@@ -17,7 +17,11 @@ namespace exsim {
 
 namespace {
 
-std::string readWholeFile(const std::string& path) {
+// The file's first 'max_bytes' bytes (all of it by default); 'whole' says whether that is
+// the whole file.
+std::string readImageFile(const std::string& path,
+                          std::size_t max_bytes = std::numeric_limits<std::size_t>::max(),
+                          bool* whole = nullptr) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path + ": cannot read image: is a directory");
@@ -28,10 +32,23 @@ std::string readWholeFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(path + ": cannot read image: not a regular file");
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  if (max_bytes == std::numeric_limits<std::size_t>::max()) {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw InputError(path + ": cannot read image file");
+    if (whole) *whole = true;
+    return ss.str();
+  }
+  std::string b(max_bytes, '\0');
+  in.read(b.data(), static_cast<std::streamsize>(max_bytes));
   if (in.bad()) throw InputError(path + ": cannot read image file");
-  return ss.str();
+  b.resize(static_cast<std::size_t>(in.gcount()));
+  if (whole) *whole = b.size() < max_bytes || in.peek() == std::char_traits<char>::eof();
+  return b;
+}
+
+std::string readWholeFile(const std::string& path) {
+  return readImageFile(path);
 }
 
 std::string cellLimitMessage(const std::string& path, long long w, long long h,
@@ -376,8 +393,10 @@ RasterImage readRasterImage(const std::string& path, std::size_t max_cells) {
   throw InputError(path + ": unrecognised image format; expected a PGM (P2/P5) or PNG file");
 }
 
-RasterSize readRasterSize(const std::string& path) {
-  const std::string b = readWholeFile(path);
+namespace {
+
+// The size from the header in 'b' (the file or its start); throws InputError.
+RasterSize rasterSizeOf(const std::string& path, const std::string& b) {
   if (!b.empty() && b[0] == 'P') {
     const PgmHeader h = readPgmHeader(path, b);
     return {h.width, h.height};
@@ -389,6 +408,22 @@ RasterSize readRasterSize(const std::string& path) {
     return {static_cast<int>(st.width), static_cast<int>(st.height)};
   }
   throw InputError(path + ": unrecognised image format; expected a PGM (P2/P5) or PNG file");
+}
+
+}  // namespace
+
+RasterSize readRasterSize(const std::string& path) {
+  // The header is at the start: read 4 KiB, not a whole (megabyte) map. A header that does
+  // not parse from the start is read again from the whole file, so every answer and every
+  // message is the one the whole file gives (a header longer than that, a truncated file).
+  bool whole = false;
+  const std::string start = readImageFile(path, std::size_t{4096}, &whole);
+  if (whole) return rasterSizeOf(path, start);
+  try {
+    return rasterSizeOf(path, start);
+  } catch (const InputError&) {
+    return rasterSizeOf(path, readWholeFile(path));
+  }
 }
 
 void writePgm(const std::string& path, int width, int height,
