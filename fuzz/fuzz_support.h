@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -53,14 +54,19 @@ inline void removeScratch(const std::string& name) {
 /// The input split at its first 'parts - 1' NUL bytes (missing parts are empty).
 inline std::vector<std::string> splitParts(const std::uint8_t* data, std::size_t size,
                                            std::size_t parts) {
+  // Whole parts at a time (memchr), not a byte at a time: with the coverage instrumentation a
+  // push_back per byte took a fifth of run_csv's time.
   std::vector<std::string> out(parts);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < size; ++i) {
-    if (data[i] == 0 && k + 1 < parts) {
-      ++k;
-    } else {
-      out[k].push_back(static_cast<char>(data[i]));
-    }
+  if (size == 0) return out;
+  const auto* p = reinterpret_cast<const char*>(data);
+  const char* end = p + size;
+  for (std::size_t k = 0; k < parts && p != nullptr; ++k) {
+    const auto* nul =
+        k + 1 < parts
+            ? static_cast<const char*>(std::memchr(p, 0, static_cast<std::size_t>(end - p)))
+            : nullptr;
+    out[k].assign(p, nul ? nul : end);
+    p = nul ? nul + 1 : nullptr;
   }
   return out;
 }

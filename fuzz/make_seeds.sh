@@ -6,7 +6,9 @@ out=${1:?usage: make_seeds.sh OUT_DIR}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(dirname "$here")
 targets=(ros_map pgm png houseexpo config_yaml set experiment input_script run_csv)
-small=65536  # images larger than this (bytes) make slow seeds; their YAML gets a tiny image
+# Images larger than this (bytes) make slow seeds and exceed the map targets' -max_len (8192,
+# scripts/fuzz.sh): their YAML gets a tiny image. A larger image covers no other code.
+small=8000
 
 for t in "${targets[@]}"; do
   mkdir -p "$out/$t"
