@@ -123,17 +123,33 @@ def maps():
     return _exsim.maps()
 
 
-def load_map(name_or_path, resolution=None, unknown_as="occupied"):
+def load_map(name_or_path, resolution="auto", unknown_as="occupied"):
     """Loads a bundled map (by name, see maps()) or a map file (ROS .yaml, .png/.pgm,
-    HouseExpo .json) as a Map.
+    HouseExpo .json) as a Map, at the resolution ``exsim run`` would simulate it.
 
     Args:
-        resolution: resample to this cell side in m (None keeps the map's own; coarser
-            marks a cell occupied if any cell it covers is), as map.resolution_m.
+        resolution: the simulation resolution, as map.resolution_m (docs/resolution.md):
+            "auto" (the default, as the CLI's; None means the same) keeps the map's own
+            cells unless they are coarser than min(0.05 m, robot radius / 3) for the
+            default robot, and then splits each into k x k equal cells (a 0.1 m map loads
+            at 0.05 m); "native" (or 0) keeps the map's own cells; a number resamples to
+            that cell side in m (finer copies cells, coarser marks a cell occupied if any
+            cell it covers is).
         unknown_as: what unknown input pixels become, "occupied" or "free".
     Raises InputError (the CLI's message) for an unknown map or a bad value.
     """
-    return _exsim.load_map(_os.fspath(name_or_path), float(resolution or 0.0), unknown_as)
+    return _exsim.load_map(_os.fspath(name_or_path), _resolution_text(resolution), unknown_as)
+
+
+def _resolution_text(resolution):
+    """map.resolution_m as the CLI reads it: "auto", "native" or a number (exactly)."""
+    if resolution is None:
+        return "auto"
+    if isinstance(resolution, str):
+        return resolution
+    if isinstance(resolution, bool):
+        raise InputError(f"resolution {resolution!r}: expected \"auto\", \"native\" or a number (m)")
+    return repr(float(resolution))
 
 
 def generate_map(kind, seed, resolution=None):

@@ -430,9 +430,11 @@ PYBIND11_MODULE(_exsim, m) {
           },
           pyb::arg("i"), pyb::arg("j"), "The centre (x, y) in m of cell (i, j).");
 
-  m.def("load_map", [](const std::string& name, double resolution_m, const std::string& unknown_as) {
+  // 'resolution' is map.resolution_m's text: auto, native or a number, as the CLI reads it.
+  m.def("load_map", [](const std::string& name, const std::string& resolution,
+                       const std::string& unknown_as) {
     SimConfig config;
-    applySetting(config, "map.resolution_m", std::to_string(resolution_m));
+    applySetting(config, "map.resolution_m", resolution);
     applySetting(config, "map.unknown_as", unknown_as);
     return PyMap{loadWorld(name, config)};
   });

@@ -150,3 +150,24 @@ def test_run_releases_the_gil():
     t.join()
     assert result["r"]["status"] == "complete"
     assert ticks >= 20, ticks
+
+
+def test_load_map_resolution_is_auto_by_default_as_in_the_cli(cli):
+    # The CLI's default map.resolution_m is auto; load_map's default is the same.
+    assert "resolution_m: auto" in cli("config").stdout
+    # nav2-empty-room is a 0.1 m map: auto splits each cell into 2 x 2 of 0.05 m.
+    native = exsim.load_map("nav2-empty-room", resolution="native")
+    assert native.resolution == pytest.approx(0.1)
+    auto = exsim.load_map("nav2-empty-room")
+    assert auto.resolution == pytest.approx(0.05)
+    assert auto.shape == (2 * native.shape[0], 2 * native.shape[1])
+    assert np.array_equal(auto.truth[::2, ::2], native.truth)
+    assert np.array_equal(auto.truth[1::2, 1::2], native.truth)
+    for same in ("auto", None):
+        assert np.array_equal(exsim.load_map("nav2-empty-room", resolution=same).truth, auto.truth)
+    assert exsim.load_map("nav2-empty-room", resolution=0).resolution == pytest.approx(0.1)
+    # A map already fine enough is left as it is; a number still resamples.
+    assert exsim.load_map("simple").resolution == pytest.approx(0.01)
+    assert exsim.load_map("nav2-empty-room", resolution=0.025).resolution == pytest.approx(0.025)
+    with pytest.raises(exsim.InputError, match="map.resolution_m"):
+        exsim.load_map("nav2-empty-room", resolution="fine")
