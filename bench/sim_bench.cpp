@@ -16,16 +16,18 @@
 namespace exsim {
 namespace {
 
-std::shared_ptr<const World> world(const std::string& name) {
+// The map as exsim run loads it with 'config': map.resolution_m (auto) with the robot's
+// bound min(0.05 m, radius / 3), not a fixed 5 cm.
+std::shared_ptr<const World> world(const std::string& name, const SimConfig& config) {
   static std::map<std::string, std::shared_ptr<const World>> worlds;
   auto& w = worlds[name];
-  if (!w) w = loadWorld(name, MapOptions{});
+  if (!w) w = loadWorld(name, config);
   return w;
 }
 
 void BM_Explore(benchmark::State& state, const char* map, const char* strategy) {
-  const auto w = world(map);
   const SimConfig config;
+  const auto w = world(map, config);
   const Pose2 start = startForSeed(*w, config, 1);
   double sim_s = 0.0, wall_s = 0.0, planning_s = 0.0;
   for (auto _ : state) {

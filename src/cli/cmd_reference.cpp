@@ -83,7 +83,7 @@ void addReferenceCommands(CLI::App& app) {
   cmd->callback([args, start] {
     const SimConfig config = loadSimConfig(args->config, args->sets);
     const auto t0 = std::chrono::steady_clock::now();
-    auto world = loadWorld(args->map, config.map);
+    auto world = loadWorld(args->map, config);  // as exsim run: auto with the robot's bound
     const double load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const bool explicit_start = start->count() > 0;
