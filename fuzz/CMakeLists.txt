@@ -2,8 +2,9 @@
 # LLVMFuzzerTestOneInput and is built twice:
 #  - with clang and libFuzzer (EXSIM_BUILD_FUZZERS, the `fuzz` preset) as exsim_fuzz_<name>,
 #    smoke-tested for EXSIM_FUZZ_SMOKE_S seconds over its seeds and regression inputs;
-#  - with the main compiler (EXSIM_BUILD_TESTS) as exsim_fuzz_replay_<name>, which runs the
-#    seeds and the regression corpus once, so every test build replays past findings.
+#  - with the main compiler (EXSIM_BUILD_TESTS, not EXSIM_SANITIZE) as exsim_fuzz_replay_<name>,
+#    which runs the seeds and the regression corpus once, so the release build replays past
+#    findings (the sanitizer builds replay them through the fuzz smoke).
 # Seeds: fuzz/make_seeds.sh assembles them from the repo's maps, configs and test data plus
 # the hand-made ones in fuzz/seeds/<name>/; findings live in fuzz/regression/<name>/.
 set(EXSIM_FUZZ_SMOKE_S 3 CACHE STRING "Seconds each fuzz target runs in the test suite")
@@ -39,7 +40,9 @@ function(exsim_fuzz_target name)
     set_tests_properties(fuzz.smoke.${name} PROPERTIES FIXTURES_REQUIRED exsim_fuzz_seeds
                          LABELS fuzz TIMEOUT 300)
   endif()
-  if(EXSIM_BUILD_TESTS)
+  # Not in the sanitizer build: there the fuzz preset's smoke runs the same seeds and
+  # regression inputs first, under clang's ASan + UBSan (and the asan tree builds faster).
+  if(EXSIM_BUILD_TESTS AND NOT EXSIM_SANITIZE)
     add_executable(exsim_fuzz_replay_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
     target_link_libraries(exsim_fuzz_replay_${name} PRIVATE ${F_LIBS} exsim_warnings)
     target_include_directories(exsim_fuzz_replay_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
