@@ -52,7 +52,16 @@ check-tidy: build
 	bash scripts/check-tidy.sh build/release $(JOBS)
 
 # The whole suite: the release and the sanitizer build, the fuzz smoke, format and tidy.
-test: test-release test-asan test-fuzz check-format check-tidy
+# A test run leaves a core idle much of the time (serial fixtures, the slurm cluster, the last
+# long test), so the parts run two at a time where one of them is a test run (sub-makes with
+# -j2, output kept per part): the release tests beside the asan build, the asan tests beside
+# the fuzz build, the fuzz smoke, format and tidy. Two ctest runs with viewer tests never
+# overlap (xvfb-run -a would race for a display). Each part is the same as alone.
+test:
+	$(MAKE) --no-print-directory build
+	$(MAKE) --no-print-directory -j2 --output-sync=target test-release build-asan
+	$(MAKE) --no-print-directory -j2 --output-sync=target test-asan build-fuzz test-fuzz \
+	  check-format check-tidy
 
 # The main job: the paper's experiment on the bundled maps, with figures and a report.
 run: build-cli
