@@ -39,8 +39,10 @@ exsim_module(sim DEPS exsim::strategy PRIVATE_DEPS yaml-cpp)
 # The offline reference tour; GLPK and LEMON stay private (no public header includes them).
 exsim_module(reference DEPS exsim::sim PRIVATE_DEPS GLPK::GLPK LEMON::LEMON)
 # LEMON 1.3 calls std::allocator::construct/destroy, removed in C++20: its one file is C++17.
+# Its ArrayMap constructs default (uninitialised) arcs: GCC's -Wmaybe-uninitialized fires in
+# the inlined LEMON headers under the sanitizers, not in our code.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/reference/lemon_tsp.cpp
-                            PROPERTIES COMPILE_OPTIONS "-std=c++17")
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17;-Wno-maybe-uninitialized")
 exsim_module(experiment DEPS exsim::sim exsim::reference Threads::Threads PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 # The core library: everything a user needs to simulate, no GUI and no file-format headers.
