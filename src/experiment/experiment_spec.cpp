@@ -182,6 +182,10 @@ std::vector<std::string> expandMaps(const YAML::Node& list, const std::string& p
       expanded.push_back(scalarMap(item, path, base));
     } else if (item.IsMap()) {
       for (const auto& kv : item) {
+        // A list or a map as a key ({generate: K, seeds: 1,[2]}) is no key name: found by
+        // the experiment fuzz target (YAML's BadConversion escaped as an internal error).
+        if (!kv.first.IsScalar())
+          throw InputError(at(path, kv.first) + ": maps: expected a key name; " + kEntryKinds);
         const std::string key = kv.first.as<std::string>();
         if (key != "files" && key != "generate" && key != "seeds") {
           throw InputError(at(path, kv.first) + ": maps: unknown key '" + key + "'; " +
