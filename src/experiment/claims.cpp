@@ -115,37 +115,6 @@ std::vector<Claim> paperClaims() {
   return out;
 }
 
-const std::vector<std::string>& claimMetricNames() {
-  static const std::vector<std::string> names = {"path_length_m",
-                                                 "exploration_time_s",
-                                                 "heading_change_per_m",
-                                                 "mean_abs_curvature_per_m",
-                                                 "coverage",
-                                                 "swept_coverage",
-                                                 "coverage_reachable",
-                                                 "explored_area_m2",
-                                                 "t50_s",
-                                                 "t90_s",
-                                                 "t99_s",
-                                                 "path_50_m",
-                                                 "path_90_m",
-                                                 "path_99_m",
-                                                 "swept_coverage_reachable",
-                                                 "swept_t50_s",
-                                                 "swept_t90_s",
-                                                 "swept_t99_s",
-                                                 "contacts",
-                                                 "holds",
-                                                 "time_held_s",
-                                                 "time_stopped_s",
-                                                 "stops",
-                                                 "replans",
-                                                 "goals_abandoned",
-                                                 "competitive_ratio_path",
-                                                 "competitive_ratio_time"};
-  return names;
-}
-
 std::string claimMetricUnit(const std::string& metric) {
   if (metric == "heading_change_per_m") return "rad/m";
   if (metric == "mean_abs_curvature_per_m") return "1/m";

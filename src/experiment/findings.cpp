@@ -5,7 +5,6 @@
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <map>
 
 #include "experiment/text_format.h"
@@ -214,52 +213,74 @@ std::string generatedMeasure(const Claim& c, const std::string& a, const std::st
 
 }  // namespace
 
+namespace {
+
+// Every metric a claim may compare, with how to read it from a run: the one list behind
+// claimMetricNames() and claimMetricValue(), built once.
+struct ClaimMetric {
+  const char* name;
+  std::optional<double> (*get)(const RunResult& run, const PathShape* shape);
+};
+
+std::optional<double> some(double v) {
+  return v;
+}
+
+const std::vector<ClaimMetric>& claimMetrics() {
+  using R = const RunResult&;
+  using S = const PathShape*;
+  static const std::vector<ClaimMetric> table = {
+      {"path_length_m", [](R r, S) { return some(r.metrics.path_length_m); }},
+      {"exploration_time_s", [](R r, S) { return some(r.metrics.exploration_time_s); }},
+      {"heading_change_per_m",
+       [](R, S s) { return s ? some(s->heading_change_per_m) : std::nullopt; }},
+      {"mean_abs_curvature_per_m",
+       [](R, S s) { return s ? some(s->mean_abs_curvature_per_m) : std::nullopt; }},
+      {"coverage", [](R r, S) { return some(r.metrics.coverage); }},
+      {"swept_coverage", [](R r, S) { return some(r.metrics.swept_coverage); }},
+      {"coverage_reachable", [](R r, S) { return some(r.metrics.coverage_reachable); }},
+      {"explored_area_m2", [](R r, S) { return some(r.metrics.explored_area_m2); }},
+      {"t50_s", [](R r, S) { return r.metrics.t_coverage_s[0]; }},
+      {"t90_s", [](R r, S) { return r.metrics.t_coverage_s[1]; }},
+      {"t99_s", [](R r, S) { return r.metrics.t_coverage_s[2]; }},
+      {"path_50_m", [](R r, S) { return r.metrics.path_coverage_m[0]; }},
+      {"path_90_m", [](R r, S) { return r.metrics.path_coverage_m[1]; }},
+      {"path_99_m", [](R r, S) { return r.metrics.path_coverage_m[2]; }},
+      {"swept_coverage_reachable", [](R r, S) { return some(r.metrics.swept_coverage_reachable); }},
+      {"swept_t50_s", [](R r, S) { return r.metrics.swept_t_coverage_s[0]; }},
+      {"swept_t90_s", [](R r, S) { return r.metrics.swept_t_coverage_s[1]; }},
+      {"swept_t99_s", [](R r, S) { return r.metrics.swept_t_coverage_s[2]; }},
+      {"contacts", [](R r, S) { return some(r.metrics.contacts); }},
+      {"holds", [](R r, S) { return some(r.metrics.holds); }},
+      {"time_held_s", [](R r, S) { return some(r.metrics.time_held_s); }},
+      {"time_stopped_s", [](R r, S) { return some(r.metrics.time_stopped_s); }},
+      {"stops", [](R r, S) { return some(r.metrics.stops); }},
+      {"replans", [](R r, S) { return some(r.metrics.replans); }},
+      {"goals_abandoned", [](R r, S) { return some(r.metrics.goals_abandoned); }},
+      {"competitive_ratio_path", [](R r, S) { return competitiveRatioPath(r); }},
+      {"competitive_ratio_time", [](R r, S) { return competitiveRatioTime(r); }},
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& claimMetricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ClaimMetric& m : claimMetrics()) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
+
 std::optional<double> claimMetricValue(const ExperimentResults& res, std::size_t i,
                                        const std::string& metric) {
-  const RunResult& r = res.records[i].result;
-  const RunMetrics& x = r.metrics;
-  using Get = std::function<std::optional<double>()>;
-  const std::map<std::string, Get> table = {
-      {"path_length_m", [&] { return std::optional<double>(x.path_length_m); }},
-      {"exploration_time_s", [&] { return std::optional<double>(x.exploration_time_s); }},
-      {"heading_change_per_m",
-       [&] {
-         return i < res.shapes.size() ? std::optional<double>(res.shapes[i].heading_change_per_m)
-                                      : std::nullopt;
-       }},
-      {"mean_abs_curvature_per_m",
-       [&] {
-         return i < res.shapes.size()
-                    ? std::optional<double>(res.shapes[i].mean_abs_curvature_per_m)
-                    : std::nullopt;
-       }},
-      {"coverage", [&] { return std::optional<double>(x.coverage); }},
-      {"swept_coverage", [&] { return std::optional<double>(x.swept_coverage); }},
-      {"coverage_reachable", [&] { return std::optional<double>(x.coverage_reachable); }},
-      {"explored_area_m2", [&] { return std::optional<double>(x.explored_area_m2); }},
-      {"t50_s", [&] { return x.t_coverage_s[0]; }},
-      {"t90_s", [&] { return x.t_coverage_s[1]; }},
-      {"t99_s", [&] { return x.t_coverage_s[2]; }},
-      {"path_50_m", [&] { return x.path_coverage_m[0]; }},
-      {"path_90_m", [&] { return x.path_coverage_m[1]; }},
-      {"path_99_m", [&] { return x.path_coverage_m[2]; }},
-      {"swept_coverage_reachable",
-       [&] { return std::optional<double>(x.swept_coverage_reachable); }},
-      {"swept_t50_s", [&] { return x.swept_t_coverage_s[0]; }},
-      {"swept_t90_s", [&] { return x.swept_t_coverage_s[1]; }},
-      {"swept_t99_s", [&] { return x.swept_t_coverage_s[2]; }},
-      {"contacts", [&] { return std::optional<double>(x.contacts); }},
-      {"holds", [&] { return std::optional<double>(x.holds); }},
-      {"time_held_s", [&] { return std::optional<double>(x.time_held_s); }},
-      {"time_stopped_s", [&] { return std::optional<double>(x.time_stopped_s); }},
-      {"stops", [&] { return std::optional<double>(x.stops); }},
-      {"replans", [&] { return std::optional<double>(x.replans); }},
-      {"goals_abandoned", [&] { return std::optional<double>(x.goals_abandoned); }},
-      {"competitive_ratio_path", [&] { return competitiveRatioPath(r); }},
-      {"competitive_ratio_time", [&] { return competitiveRatioTime(r); }},
-  };
-  const auto it = table.find(metric);
-  return it == table.end() ? std::nullopt : it->second();
+  const PathShape* shape = i < res.shapes.size() ? &res.shapes[i] : nullptr;
+  for (const ClaimMetric& m : claimMetrics()) {
+    if (metric == m.name) return m.get(res.records[i].result, shape);
+  }
+  return std::nullopt;
 }
 
 std::vector<Finding> analyzeFindings(const ExperimentResults& res, const VerdictRule& rule) {
@@ -286,6 +307,8 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
       std::swap(a, b);
       std::swap(a_label, b_label);
     }
+    f.a_group = a;
+    f.b_group = b;
     f.a_label = groupLabel(a_label, a);
     f.b_label = groupLabel(b_label, b);
     f.measure = c.measure.empty() ? generatedMeasure(c, f.a_label, f.b_label, rule) : c.measure;
@@ -301,6 +324,8 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
         break;
       case ClaimTest::Discordance: {
         const std::vector<std::string> group = c.a.empty() ? res.spec.strategies : a;
+        f.a_group = group;
+        f.b_group.clear();
         f.a_label = joinText(group, "+");
         f.holds_label = "counterexamples";
         f.fails_label = "trials";
@@ -394,6 +419,8 @@ std::vector<Finding> analyzeFindings(const ExperimentResults& res, const Verdict
           std::find_if(out.begin(), out.end(), [&](const Finding& g) { return g.id == c.of; });
       if (base == out.end()) continue;
       f.rows = base->rows;
+      f.a_group = base->a_group;
+      f.b_group = base->b_group;
       f.a_label = base->a_label;
       f.b_label = base->b_label;
       f.unit = base->unit;

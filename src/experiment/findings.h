@@ -43,6 +43,9 @@ struct Finding {
   std::string measure;
   ClaimTest test = ClaimTest::Greater;
   std::string metric;
+  /// The strategies of groups a and b that the experiment ran (as tested: a "less" claim's
+  /// groups swapped); Discordance: the strategies whose pairs count, in a_group.
+  std::vector<std::string> a_group, b_group;
   /// Labels of the a and b columns ("non-stopping (srg+cr)", "stopping (ssrg+crs)").
   std::string a_label, b_label;
   /// Column labels of the pair counts: where the relation holds, where the opposite holds.

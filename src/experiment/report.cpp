@@ -370,21 +370,6 @@ GroupNumbers groupNumbers(const ExperimentResults& view, const std::vector<std::
   return g;
 }
 
-// "srg+cr" of a label "non-stopping (srg+cr)", or the label itself.
-std::vector<std::string> groupOfLabel(const std::string& label) {
-  const auto open = label.rfind('('), close = label.rfind(')');
-  const std::string inner = open != std::string::npos && close != std::string::npos && close > open
-                                ? label.substr(open + 1, close - open - 1)
-                                : label;
-  std::vector<std::string> out;
-  std::stringstream ss(inner);
-  std::string item;
-  while (std::getline(ss, item, '+')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 std::string variantSections(const ExperimentResults& res,
                             const std::vector<std::string>& figure_files, const VerdictRule& rule) {
   const ExperimentSpec& spec = res.spec;
@@ -481,14 +466,14 @@ std::string variantSections(const ExperimentResults& res,
       os << " Effect: " << joinText(effects, " / ") << ".";
       std::vector<std::vector<double>> means;  // [group][variant]
       std::vector<std::string> group_names;
-      for (const std::string* label : {&f0.a_label, &f0.b_label}) {
-        const std::vector<std::string> group = groupOfLabel(*label);
-        if (group.empty()) continue;
+      for (const auto& [label, group] :
+           {std::pair{&f0.a_label, &f0.a_group}, std::pair{&f0.b_label, &f0.b_group}}) {
+        if (group->empty()) continue;
         std::vector<std::string> metric, held, touched;
         means.emplace_back();
         group_names.push_back(*label);
         for (std::size_t v = 0; v < views.size(); ++v) {
-          const GroupNumbers g = groupNumbers(views[v], group, f0);
+          const GroupNumbers g = groupNumbers(views[v], *group, f0);
           means.back().push_back(g.metric_mean);
           metric.push_back(valueText(g.metric_mean, f0.unit));
           held.push_back(formatText("%.0f%%", 100 * g.held_share));
