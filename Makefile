@@ -44,12 +44,13 @@ fuzz: build-fuzz
 	bash scripts/fuzz.sh $(FUZZ_S)
 
 # CI checks: no clang-format differences, no clang-tidy findings for the checks in .clang-tidy
-# (over src/, using the release build's compile_commands.json).
+# (over src/, using the asan build's compile_commands.json: a unity build, so one parse covers
+# several files; see scripts/check-tidy.sh).
 check-format: deps
 	clang-format --dry-run --Werror $(FORMAT_FILES)
 
-check-tidy: build
-	bash scripts/check-tidy.sh build/release $(JOBS)
+check-tidy: build-asan
+	bash scripts/check-tidy.sh build/asan $(JOBS)
 
 # The whole suite: the release and the sanitizer build, the fuzz smoke, format and tidy.
 # A test run leaves a core idle much of the time (serial fixtures, the slurm cluster, the last

@@ -8,6 +8,8 @@ function(exsim_test_module module)
     return()
   endif()
   add_executable(exsim_${module}_tests ${sources})
+  # Test files share helper names in their anonymous namespaces: never one unity source.
+  set_target_properties(exsim_${module}_tests PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(exsim_${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main exsim_warnings)
   target_include_directories(exsim_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(exsim_${module}_tests PRIVATE
