@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Wall time per explored cell against cells explored, from scripts/scale.sh's scale.csv, as an
+"""CPU time per explored cell against cells explored, from scripts/scale.sh's scale.csv, as an
 SVG (standard library only), and the per-case medians as a markdown table on stdout.
 
     scripts/plot-scale.py scale.csv OUT.svg
 
-x: cells explored in the run (log scale); y: wall time (world preparation + run) per explored
-cell in microseconds (log scale); one dot per run, one colour per case, each case's median as
+x: cells explored in the run (log scale); y: CPU time of the process (user + sys, world
+preparation included) per explored cell in microseconds (log scale); one dot per run, one colour per case, each case's median as
 a bar. A flat row of bars means the cost of a run grows in proportion to what it explores.
 """
 import csv
@@ -26,7 +26,7 @@ def main():
     for r in rows:
         if r["case"] not in cases:
             cases.append(r["case"])
-    pts = {c: [(float(r["explored_cells"]), float(r["us_per_explored_cell"]))
+    pts = {c: [(float(r["explored_cells"]), float(r["cpu_us_per_explored_cell"]))
                for r in rows if r["case"] == c] for c in cases}
     xs = [p[0] for c in cases for p in pts[c]]
     ys = [p[1] for c in cases for p in pts[c]]
@@ -47,7 +47,7 @@ def main():
     out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" '
            'font-family="sans-serif" font-size="12">' % (W, H),
            '<rect width="100%" height="100%" fill="white"/>',
-           '<text x="%d" y="22" font-size="14">Wall time per explored cell against cells '
+           '<text x="%d" y="22" font-size="14">CPU time per explored cell against cells '
            'explored</text>' % L]
     for e in range(x0, x1 + 1):
         x = sx(10 ** e)
@@ -60,10 +60,11 @@ def main():
     out.append('<text x="%d" y="%d" text-anchor="middle">cells explored</text>'
                % ((L + W - R) // 2, H - 12))
     out.append('<text x="16" y="%d" transform="rotate(-90 16 %d)" text-anchor="middle">'
-               'wall per explored cell [µs]</text>' % ((T + H - B) // 2, (T + H - B) // 2))
-    print("| case | runs | cells explored (median) | wall per explored cell [µs] (median) | "
-          "real-time factor (median) | world preparation share (median) | peak RSS [MB] (median) |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+               'CPU per explored cell [µs]</text>' % ((T + H - B) // 2, (T + H - B) // 2))
+    print("| case | runs | cells explored (median) | CPU per explored cell [µs] (median) | "
+          "wall per explored cell [µs] (median) | real-time factor (median) | "
+          "world preparation share (median) | peak RSS [MB] (median) | bytes per map cell |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for i, c in enumerate(cases):
         col = COLOURS[i % len(COLOURS)]
         for x, y in pts[c]:
@@ -78,9 +79,11 @@ def main():
         cr = [r for r in rows if r["case"] == c]
         share = statistics.median(float(r["prep_wall_s"]) / (float(r["prep_wall_s"]) +
                                                              float(r["wall_s"])) for r in cr)
-        print("| %s | %d | %.0f | %.3f | %.0f | %.2f | %.0f |" % (
-            c, len(cr), mx, my, statistics.median(float(r["real_time_factor"]) for r in cr),
-            share, statistics.median(float(r["peak_rss_mb"]) for r in cr)))
+        rss = statistics.median(float(r["peak_rss_mb"]) for r in cr)
+        print("| %s | %d | %.0f | %.3f | %.3f | %.0f | %.2f | %.0f | %.1f |" % (
+            c, len(cr), mx, my, statistics.median(float(r["us_per_explored_cell"]) for r in cr),
+            statistics.median(float(r["real_time_factor"]) for r in cr), share, rss,
+            rss * 2**20 / float(cr[0]["map_cells"])))
     out.append("</svg>")
     open(sys.argv[2], "w").write("\n".join(out) + "\n")
 
