@@ -22,7 +22,7 @@ struct Result {
 };
 
 // Runs exsim with 'args' (shell syntax); stderr is appended to stdout when 'merge' is set.
-Result runExsim(const std::string& args, bool merge = false) {
+Result runCli(const std::string& args, bool merge = false) {
   const exsim_cli_test::CliRun run = exsim_cli_test::runExsim(args);
   return {run.code, merge ? run.out + run.err : run.out};
 }
@@ -34,7 +34,8 @@ fs::path scratchDir(const std::string& name) {
   return d;
 }
 
-bool isPng(const fs::path& f) {
+// A PNG file of more than 10 kB (a drawn figure, not an empty canvas).
+bool isLargePng(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
   char sig[8] = {};
   in.read(sig, 8);
@@ -43,8 +44,8 @@ bool isPng(const fs::path& f) {
 
 nlohmann::json follow(const std::string& path_spec, const std::string& start, const fs::path& png,
                       const std::string& extra = "") {
-  const Result r = runExsim("follow --path '" + path_spec + "' --start=" + start + " --out '" +
-                            png.string() + "' --json " + extra);
+  const Result r = runCli("follow --path '" + path_spec + "' --start=" + start + " --out '" +
+                          png.string() + "' --json " + extra);
   EXPECT_EQ(r.code, 0) << r.out;
   return nlohmann::json::parse(r.out);
 }
@@ -69,7 +70,7 @@ TEST(FollowCli, LineFromOneMetreOff) {
   // 10 m at 0.5 m/s plus the approach and the slowdown at the end.
   EXPECT_GT(j["time_s"].get<double>(), 20.0);
   EXPECT_LT(j["time_s"].get<double>(), 24.0);
-  EXPECT_TRUE(isPng(d / "line.png"));
+  EXPECT_TRUE(isLargePng(d / "line.png"));
   fs::remove_all(d);
 }
 
@@ -78,7 +79,7 @@ TEST(FollowCli, CircleFromOutside) {
   const auto j = follow("circle:2", "0,-0.5,0", d / "c.png");
   expectConverged(j);
   EXPECT_NEAR(j["path_length_m"].get<double>(), 4.0 * M_PI, 1e-9);
-  EXPECT_TRUE(isPng(d / "c.png"));
+  EXPECT_TRUE(isLargePng(d / "c.png"));
   fs::remove_all(d);
 }
 
@@ -139,7 +140,7 @@ TEST(FollowCli, FacingAwayUsesTheFallback) {
 
 // Bad input: exit code 2 and a message naming what was expected.
 void expectBad(const std::string& args, const std::string& message) {
-  const Result r = runExsim(args, true);
+  const Result r = runCli(args, true);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
   EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
 }

@@ -35,7 +35,7 @@ std::string experiment() {
 }
 
 // runs.csv without its wall-time columns (planning_wall_s, wall_s), the rest byte for byte.
-std::string withoutWallColumns(const std::string& csv) {
+std::string runsCsvWithoutWall(const std::string& csv) {
   std::istringstream in(csv);
   std::string line, out;
   std::vector<bool> drop;
@@ -69,7 +69,7 @@ class ShardCli : public ::testing::Test {
 TEST_F(ShardCli, ShardsMergedEqualOneBench) {
   const CliRun whole = bench("--jobs 2 --out '" + dir_.file("whole") + "'");
   ASSERT_EQ(whole.code, 0) << whole.err;
-  const std::string expected = withoutWallColumns(slurp(dir_.file("whole/runs.csv")));
+  const std::string expected = runsCsvWithoutWall(slurp(dir_.file("whole/runs.csv")));
   ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 1 + 8 * 2 * 4);
 
   std::size_t runs = 0;
@@ -89,7 +89,7 @@ TEST_F(ShardCli, ShardsMergedEqualOneBench) {
       "'" + dir_.file("s0") + "' '" + dir_.file("s1") + "' '" + dir_.file("s2") + "'";
   const CliRun merged = exsim(dir_, "merge '" + dir_.file("merged") + "' " + dirs);
   ASSERT_EQ(merged.code, 0) << merged.err;
-  EXPECT_EQ(withoutWallColumns(slurp(dir_.file("merged/runs.csv"))), expected);
+  EXPECT_EQ(runsCsvWithoutWall(slurp(dir_.file("merged/runs.csv"))), expected);
   EXPECT_EQ(slurp(dir_.file("merged/summary.csv")), slurp(dir_.file("whole/summary.csv")));
   EXPECT_EQ(slurp(dir_.file("merged/experiment.yaml")), slurp(dir_.file("whole/experiment.yaml")));
   // The reference tours travel too: the same files as the whole bench wrote.

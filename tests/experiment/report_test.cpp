@@ -406,12 +406,12 @@ TEST(Findings, MissingStrategiesAreNotTestable) {
 // ---- Reading an experiment directory ---------------------------------------------------------
 
 // Each test's scratch directory.
-struct TempDir : exsim_test::TempDir {
-  TempDir() : exsim_test::TempDir("exsim_report") {}
+struct ReportTempDir : exsim_test::TempDir {
+  ReportTempDir() : exsim_test::TempDir("exsim_report") {}
 };
 
 TEST(ReadResults, ReadsRunDirectoriesOnceAndListsMissingOnes) {
-  TempDir dir;
+  ReportTempDir dir;
   {
     std::ofstream(dir.path() / "experiment.yaml")
         << "maps: [lse-arena]\nstarts: 2\nseed: 3\nstrategies: [ssrg, cr]\n";

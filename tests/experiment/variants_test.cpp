@@ -15,29 +15,21 @@
 #include "experiment/report.h"
 #include "grid/error.h"
 #include "support/temp_dir.h"
+#include "support/text_file.h"
 
 namespace exsim {
 namespace {
 
 namespace fs = std::filesystem;
+using exsim_test::readText;
 using exsim_test::TempDir;
-
-void write(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using exsim_test::writeText;
 
 const char* kHead = "maps: [simple]\nstarts: 2\nseed: 3\nstrategies: [ssrg, cr]\n";
 
 std::string expectInputError(const std::string& text) {
   TempDir dir("exsim_variants");
-  write(dir.file("e.yaml"), text);
+  writeText(dir.file("e.yaml"), text);
   try {
     loadExperiment(dir.file("e.yaml"));
   } catch (const InputError& e) {
@@ -49,11 +41,11 @@ std::string expectInputError(const std::string& text) {
 
 TEST(Variants, EachVariantIsTheConfigWithItsSettingsAndRunsTheSameStarts) {
   TempDir dir("exsim_variants");
-  write(dir.file("e.yaml"), std::string(kHead) +
-                                "scanner:\n  max_range_m: 20\nvariants:\n"
-                                "  - name: safe\n    set: [guard.enabled=true]\n"
-                                "  - name: paper\n    set: [guard.enabled=false]\n"
-                                "  - name: short\n    set: [scanner.max_range_m=10]\n");
+  writeText(dir.file("e.yaml"), std::string(kHead) +
+                                    "scanner:\n  max_range_m: 20\nvariants:\n"
+                                    "  - name: safe\n    set: [guard.enabled=true]\n"
+                                    "  - name: paper\n    set: [guard.enabled=false]\n"
+                                    "  - name: short\n    set: [scanner.max_range_m=10]\n");
   const ExperimentSpec spec = loadExperiment(dir.file("e.yaml"));
   ASSERT_EQ(spec.variants.size(), 3u);
   EXPECT_TRUE(spec.namedVariants());
@@ -82,8 +74,8 @@ TEST(Variants, EachVariantIsTheConfigWithItsSettingsAndRunsTheSameStarts) {
 
 TEST(Variants, AFileWithoutVariantsKeepsItsRunsAndHash) {
   TempDir dir("exsim_variants");
-  write(dir.file("a.yaml"), kHead);
-  write(dir.file("b.yaml"), std::string(kHead) + "variants:\n  - name: only\n");
+  writeText(dir.file("a.yaml"), kHead);
+  writeText(dir.file("b.yaml"), std::string(kHead) + "variants:\n  - name: only\n");
   const ExperimentSpec a = loadExperiment(dir.file("a.yaml"));
   const ExperimentSpec b = loadExperiment(dir.file("b.yaml"));
   ASSERT_EQ(a.variants.size(), 1u);
@@ -124,14 +116,14 @@ TEST(Variants, BadVariantsNameTheFileLineAndWhatWasExpected) {
 
 TEST(Claims, TheFileCanAddClaimsAndBadOnesAreNamed) {
   TempDir dir("exsim_variants");
-  write(dir.file("e.yaml"), std::string(kHead) +
-                                "claims:\n"
-                                "  - id: quick\n    claim: cr finishes sooner than ssrg\n"
-                                "    test: less\n    metric: exploration_time_s\n"
-                                "    a: [cr]\n    b: [ssrg]\n"
-                                "  - id: busy\n    claim: more contacts without the guard\n"
-                                "    test: discordance\n    metric: contacts\n"
-                                "    other_metric: t90_s\n");
+  writeText(dir.file("e.yaml"), std::string(kHead) +
+                                    "claims:\n"
+                                    "  - id: quick\n    claim: cr finishes sooner than ssrg\n"
+                                    "    test: less\n    metric: exploration_time_s\n"
+                                    "    a: [cr]\n    b: [ssrg]\n"
+                                    "  - id: busy\n    claim: more contacts without the guard\n"
+                                    "    test: discordance\n    metric: contacts\n"
+                                    "    other_metric: t90_s\n");
   const ExperimentSpec spec = loadExperiment(dir.file("e.yaml"));
   ASSERT_EQ(spec.claims.size(), 2u);
   EXPECT_EQ(spec.claims[0].test, ClaimTest::Less);
@@ -166,10 +158,10 @@ TEST(Claims, TheFileCanAddClaimsAndBadOnesAreNamed) {
 // report puts the findings side by side.
 TEST(Variants, ABenchRunsEveryVariantAndTheReportComparesThem) {
   TempDir dir("exsim_variants");
-  write(dir.file("e.yaml"),
-        "maps: [simple]\nstarts: 1\nseed: 3\nstrategies: [ssrg, cr]\nmap:\n  resolution_m: "
-        "0.1\nvariants:\n  - name: safe\n    set: [guard.enabled=true]\n  - name: paper\n    "
-        "set: [guard.enabled=false]\n");
+  writeText(dir.file("e.yaml"),
+            "maps: [simple]\nstarts: 1\nseed: 3\nstrategies: [ssrg, cr]\nmap:\n  resolution_m: "
+            "0.1\nvariants:\n  - name: safe\n    set: [guard.enabled=true]\n  - name: paper\n    "
+            "set: [guard.enabled=false]\n");
   const ExperimentSpec spec = loadExperiment(dir.file("e.yaml"));
   BenchOptions options;
   options.jobs = 2;
@@ -195,7 +187,7 @@ TEST(Variants, ABenchRunsEveryVariantAndTheReportComparesThem) {
   EXPECT_EQ(summary_csv.rfind("map,variant,strategy,n,", 0), 0u);
   EXPECT_NE(summary_csv.find("\nsimple,safe,ssrg,1,"), std::string::npos);
 
-  write(out + "/experiment.yaml", readText(dir.file("e.yaml")));
+  writeText(out + "/experiment.yaml", readText(dir.file("e.yaml")));
   const ExperimentResults res = loadExperimentResults(out);
   ASSERT_EQ(res.records.size(), 4u);
   const ExperimentResults paper = variantResults(res, 1);

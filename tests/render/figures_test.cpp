@@ -20,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Each test's scratch directory.
-struct TempDir : exsim_test::TempDir {
-  TempDir() : exsim_test::TempDir("exsim_figures") {}
+struct FiguresTempDir : exsim_test::TempDir {
+  FiguresTempDir() : exsim_test::TempDir("exsim_figures") {}
 };
 
 // A 10 x 6 world at 0.5 m (origin (-1, 2)): occupied except a free block at columns 2..5,
@@ -135,7 +135,7 @@ ExperimentResults syntheticExperiment(const std::string& dir) {
 }
 
 TEST(Figures, EveryFileDecodesWithItsSizeAndContent) {
-  TempDir dir;
+  FiguresTempDir dir;
   const ExperimentResults res = syntheticExperiment(dir.path().string());
   const auto files =
       writeExperimentFigures(res, (dir.path() / "figures").string(), {}, dir.path().string());

@@ -25,8 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Each test's scratch directory.
-struct TempDir : exsim_test::TempDir {
-  TempDir() : exsim_test::TempDir("exsim_video") {}
+struct VideoTempDir : exsim_test::TempDir {
+  VideoTempDir() : exsim_test::TempDir("exsim_video") {}
 };
 
 TEST(VideoRules, FrameSizeIsEvenWithTheLongerSideGiven) {
@@ -91,7 +91,7 @@ std::string ffprobeFrames(const std::string& file) {
 TEST(Video, ReplayEncodesTheExpectedFrames) {
   if (findProgram("ffmpeg").empty() || findProgram("ffprobe").empty())
     GTEST_SKIP() << "ffmpeg/ffprobe not installed (scripts/install-deps.sh installs them)";
-  TempDir dir;
+  VideoTempDir dir;
   const std::string run = recordRun(dir.path());
   const RunResult recorded = readRunResult(run, false);
   VideoOptions o;
@@ -116,7 +116,7 @@ TEST(Video, ReplayEncodesTheExpectedFrames) {
 
 TEST(Video, TamperedRecordingFailsLoudlyAndLeavesNoFile) {
   if (findProgram("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
-  TempDir dir;
+  VideoTempDir dir;
   const std::string run = recordRun(dir.path());
   // Claim a path one millimetre longer than the run drove.
   std::string json = test::slurp(run + "/run.json");
@@ -146,7 +146,7 @@ TEST(Video, TamperedRecordingFailsLoudlyAndLeavesNoFile) {
 }
 
 TEST(Video, MissingFfmpegAndBadOptionsAreInputErrors) {
-  TempDir dir;
+  VideoTempDir dir;
   const std::string run = recordRun(dir.path());
   VideoOptions o;
   o.ffmpeg = "exsim-no-such-ffmpeg";

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "robot_test_paths.h"
+
 namespace exsim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using robot_test::kPi;
 
 // Each segment starts where the previous one ends, with the same heading unless 'sharp'.
 void expectContinuous(const ReferencePath& p, bool allow_sharp = false) {

@@ -6,11 +6,12 @@
 #include <numbers>
 
 #include "grid/error.h"
+#include "robot_test_paths.h"
 
 namespace exsim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using robot_test::kPi;
 
 TEST(DiffDrive, TwistAndWheelsFollowEquationOne) {
   // v_r = 0.8, v_l = 0.2, b = 0.25: u = 0.5, omega = 0.6 / 0.5 = 1.2.

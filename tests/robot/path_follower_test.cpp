@@ -9,24 +9,15 @@
 
 #include "robot/corner_rounding.h"
 #include "robot/follow_simulation.h"
+#include "robot_test_paths.h"
 
 namespace exsim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using robot_test::circle;
+using robot_test::kPi;
+using robot_test::straight;
 constexpr double kDt = 1.0 / 72.0;
-
-ReferencePath straight(double len) {
-  ReferencePath p;
-  p.lineTo({0, 0}, {len, 0});
-  return p;
-}
-
-ReferencePath circle(double r) {
-  ReferencePath p;
-  p.append({{0, 0}, 0.0, 1.0 / r, 2.0 * kPi * r});
-  return p;
-}
 
 double maxWheel(const FollowRun& run) {
   double m = 0.0;

@@ -7,27 +7,18 @@
 #include <numbers>
 #include <random>
 
+#include "robot_test_paths.h"
+
 namespace exsim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using robot_test::circle;
+using robot_test::kPi;
+using robot_test::straight;
 
 // Uniform in [a, b] from the engine's raw 64 bits (portable, unlike std::uniform_*).
 double uniform(std::mt19937_64& g, double a, double b) {
   return a + (b - a) * static_cast<double>(g() >> 11) * 0x1.0p-53;
-}
-
-ReferencePath straight(double len) {
-  ReferencePath p;
-  p.lineTo({0, 0}, {len, 0});
-  return p;
-}
-
-// Circle of radius r through the origin, heading +x, centre (0, r), CCW.
-ReferencePath circle(double r) {
-  ReferencePath p;
-  p.append({{0, 0}, 0.0, 1.0 / r, 2.0 * kPi * r});
-  return p;
 }
 
 TEST(Frenet, LineCoordinates) {
