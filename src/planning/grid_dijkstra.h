@@ -9,6 +9,7 @@
 
 #include "grid/cell.h"
 #include "planning/dijkstra_workspace.h"
+#include "planning/two_step_bucket_queue.h"
 
 namespace exsim {
 
@@ -74,7 +75,7 @@ inline constexpr int kDiagonalComponents[4][2] = {{0, 1}, {2, 1}, {2, 3}, {0, 3}
 
 /// Dijkstra over the view's traversable cells from 'start' (which must be traversable):
 /// 8-connected, kOrthogonalStepCost / kDiagonalStepCost per step, a diagonal step only if both
-/// orthogonal neighbours are traversable (no corner cutting). A bucket queue keeps pops
+/// orthogonal neighbours are traversable (no corner cutting). A TwoStepBucketQueue keeps pops
 /// O(1). It stops at the first popped cell that has an 8-neighbour goal cell; without goals it
 /// settles the whole reachable component. The distance field stays in 'ws'.
 template <class View>
@@ -107,42 +108,9 @@ GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, Dijkstr
     ws.setReached(settled + out.queued);
     return out;
   };
-  // Distances are sums of 2378s and 3363s, so most distances between two that occur do not,
-  // and the next one is found without looking at them: a level (distance) popped at 'cur'
-  // can only queue cells at cur + O and cur + D, and levels are popped in increasing order,
-  // so the levels that received an orthogonal step form an increasing sequence, and so do
-  // those that received a diagonal one. Each kind of step appends its cells to its own FIFO
-  // stream (sequential memory) in one segment per level; two rings list the segments, and
-  // the next level is the smaller head (a level in both is popped from both).
-  constexpr std::uint32_t kRing = 4096;  // > the levels in flight: at most D + 1 per ring
-  static_assert(kRing > kDiagonalStepCost + 1);
-  struct Level {
-    std::uint32_t d;      // distance of the segment's cells
-    std::uint32_t start;  // first entry of the segment in its stream
-  };
-  // Offsets are 32-bit: a stream never holds more entries than 8 per cell of the grid.
-  Level orth_levels[kRing], diag_levels[kRing];
-  std::uint32_t orth_head = 0, orth_tail = 0, diag_head = 0, diag_tail = 0;
-  DijkstraWorkspace::Stream& orth_stream = ws.orthogonalStream();
-  DijkstraWorkspace::Stream& diag_stream = ws.diagonalStream();
-  orth_stream.reserve(1);
-  orth_stream.cells[orth_stream.tail++] = start;
-  orth_levels[orth_tail++ % kRing] = {0, 0};
-  // The entries before a stream's first listed segment are consumed: once they outnumber the
-  // live ones (so each entry is moved at most once on average), the live ones move to the
-  // front, which keeps the streams' memory small and in cache.
-  constexpr std::size_t kCompactAfter = 1 << 14;
-  auto compact = [&](DijkstraWorkspace::Stream& st, Level* ring, std::uint32_t head,
-                     std::uint32_t tail) {
-    if (st.tail < kCompactAfter) return;
-    const std::size_t first = head != tail ? ring[head % kRing].start : st.tail;
-    if (first < kCompactAfter || first < st.tail - first) return;
-    std::copy(st.cells.begin() + static_cast<std::ptrdiff_t>(first),
-              st.cells.begin() + static_cast<std::ptrdiff_t>(st.tail), st.cells.begin());
-    st.tail -= first;
-    for (std::uint32_t k = head; k != tail; ++k)
-      ring[k % kRing].start -= static_cast<std::uint32_t>(first);
-  };
+  // The queue's invariant and its compaction rule: planning/two_step_bucket_queue.h.
+  TwoStepBucketQueue queue(ws.orthogonalStream(), ws.diagonalStream());
+  queue.pushStart(start);
   // Views that can classify a whole interior neighbourhood at once (KnowledgeMapView).
   constexpr bool kHasMasks = requires(unsigned m) {
     view.neighbourMasks(start, offset, m, m);
@@ -155,9 +123,9 @@ GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, Dijkstr
   constexpr bool kHasOpen = requires(std::ptrdiff_t s) {
     { view.openAround(start, s) } -> std::convertible_to<bool>;
   };
-  // The level being popped and its segments (see below), declared here for found().
+  // The level being popped (see below), declared here for found().
+  TwoStepBucketQueue::Level lv;
   std::uint64_t cur = 0, d_orth = 0, d_diag = 0;
-  std::size_t o_begin = 0, o_end = 0, d_begin = 0, d_end = 0, o_new = 0, d_new = 0;
   std::uint32_t* qo = nullptr;
   std::uint32_t* qd = nullptr;
   // Cell 'c', popped at the current level from segment 'part' (0: orthogonal, 1: diagonal) with
@@ -166,8 +134,8 @@ GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, Dijkstr
   // Out of line, so that the loop's own state need not live in memory.
   auto found = [&](std::uint32_t c, std::uint32_t frontier, int part, std::size_t left,
                    std::size_t o_tail, std::size_t d_tail) __attribute__((noinline, cold)) {
-    orth_stream.tail = o_tail;
-    diag_stream.tail = d_tail;
+    // What this level queued joins the listed segments.
+    queue.closeLevel(o_tail, d_orth, d_tail, d_diag);
     out.found = true;
     out.goal = c;
     out.frontier = frontier;
@@ -182,69 +150,40 @@ GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, Dijkstr
       }
     };
     if (part == 0) {
-      scan(qo, o_begin, o_begin + left, cur);
-      scan(qd, d_begin, d_end, cur);
+      scan(qo, lv.orth_begin, lv.orth_begin + left, cur);
+      scan(qd, lv.diag_begin, lv.diag_end, cur);
     } else {
-      scan(qd, d_begin, d_begin + left, cur);
+      scan(qd, lv.diag_begin, lv.diag_begin + left, cur);
     }
-    for (std::uint32_t k = orth_head; k != orth_tail; ++k)
-      scan(qo, orth_levels[k % kRing].start,
-           k + 1 != orth_tail ? orth_levels[(k + 1) % kRing].start : o_new,
-           orth_levels[k % kRing].d);
-    for (std::uint32_t k = diag_head; k != diag_tail; ++k)
-      scan(qd, diag_levels[k % kRing].start,
-           k + 1 != diag_tail ? diag_levels[(k + 1) % kRing].start : d_new,
-           diag_levels[k % kRing].d);
-    scan(qo, o_new, o_tail, d_orth);
-    scan(qd, d_new, d_tail, d_diag);
+    queue.forEachSegment(scan);
     ws.stoppedAt(static_cast<std::uint32_t>(cur));
     return queued;
   };
-  for (;;) {
-    if (orth_head == orth_tail && diag_head == diag_tail) break;
-    compact(orth_stream, orth_levels, orth_head, orth_tail);
-    compact(diag_stream, diag_levels, diag_head, diag_tail);
-    const std::uint32_t next_orth =
-        orth_head != orth_tail ? orth_levels[orth_head % kRing].d : kUnreachedDistance;
-    const std::uint32_t next_diag =
-        diag_head != diag_tail ? diag_levels[diag_head % kRing].d : kUnreachedDistance;
-    const std::uint32_t level = std::min(next_orth, next_diag);
-    cur = level;
-    // This level's segments: [o_begin, o_end) of the orthogonal stream, [d_begin, d_end) of
-    // the diagonal one (either may be empty).
-    o_begin = o_end = d_begin = d_end = 0;
-    if (next_orth == level) {
-      o_begin = orth_levels[orth_head++ % kRing].start;
-      o_end = orth_head != orth_tail ? orth_levels[orth_head % kRing].start : orth_stream.tail;
-    }
-    if (next_diag == level) {
-      d_begin = diag_levels[diag_head++ % kRing].start;
-      d_end = diag_head != diag_tail ? diag_levels[diag_head % kRing].start : diag_stream.tail;
-    }
+  while (!queue.empty()) {
+    queue.compact();
+    lv = queue.popLevel();
+    cur = lv.distance;
     d_orth = cur + kOrthogonalStepCost, d_diag = cur + kDiagonalStepCost;
     const bool orth_fits = d_orth <= kMaxScaledDistance, diag_fits = d_diag <= kMaxScaledDistance;
     const bool both_fit = orth_fits && diag_fits;
     // Each cell popped here queues at most 4 cells in each stream: room for all, once per
     // level (no reallocation while the level's own segments are read).
-    const std::size_t level_entries = (o_end - o_begin) + (d_end - d_begin);
-    orth_stream.reserve(4 * level_entries);
-    diag_stream.reserve(4 * level_entries);
-    qo = orth_stream.cells.data();
-    qd = diag_stream.cells.data();
-    // The tails live in registers for the level and are written back at its end or at a goal.
-    o_new = orth_stream.tail, d_new = diag_stream.tail;
-    std::size_t no = o_new, nd = d_new;
+    queue.reserve(4 * ((lv.orth_end - lv.orth_begin) + (lv.diag_end - lv.diag_begin)));
+    qo = queue.cells(StepKind::Orthogonal);
+    qd = queue.cells(StepKind::Diagonal);
+    // The tails live in registers for the level and are handed back at its end or at a goal.
+    std::size_t no = queue.tail(StepKind::Orthogonal), nd = queue.tail(StepKind::Diagonal);
     // A level is popped last in first out, as one bucket holding its diagonal segment (filled
     // first, from level cur - D) and then its orthogonal one (from cur - O) would be.
     int part = 0;
-    std::size_t left = o_end - o_begin;
-    const std::uint32_t* pop = qo + o_begin;
+    std::size_t left = lv.orth_end - lv.orth_begin;
+    const std::uint32_t* pop = qo + lv.orth_begin;
     for (;;) {
       if (left == 0) {
         if (part == 1) break;
         part = 1;
-        left = d_end - d_begin;
-        pop = qd + d_begin;
+        left = lv.diag_end - lv.diag_begin;
+        pop = qd + lv.diag_begin;
         continue;
       }
       const std::uint32_t c = pop[--left];
@@ -359,14 +298,7 @@ GridSearchOutcome gridDijkstra(const View& view_in, std::uint32_t start, Dijkstr
         qd[nd++] = n;
       }
     }
-    orth_stream.tail = no;
-    diag_stream.tail = nd;
-    if (no > o_new)
-      orth_levels[orth_tail++ % kRing] = {static_cast<std::uint32_t>(d_orth),
-                                          static_cast<std::uint32_t>(o_new)};
-    if (nd > d_new)
-      diag_levels[diag_tail++ % kRing] = {static_cast<std::uint32_t>(d_diag),
-                                          static_cast<std::uint32_t>(d_new)};
+    queue.closeLevel(no, d_orth, nd, d_diag);
   }
   return finish(0);
 }
