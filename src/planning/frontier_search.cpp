@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/bounded_search_tuning.h"
+
 namespace exsim {
 
 std::string frontierSearchStatusName(FrontierSearchStatus status) {
@@ -25,12 +27,10 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   const std::size_t n = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
   // Octile distance in blocks to the nearest block holding a candidate, by two raster passes
   // of the 3 x 3 chamfer mask (exact within a rectangle: octile paths stay in the bounding
-  // box of their ends). Integer weights 2378 and 3362 (3362 / 2378 < sqrt 2) keep it a lower
-  // bound.
-  constexpr std::uint32_t kOrth = 2378, kDiag = 3362, kInf = kUnreachedDistance;
-  // Inside the passes "none" is kFar: above any real value (those stay below 2^30 for windows
-  // under 300,000 blocks across) and far below overflow, so a relaxation is a plain min.
-  constexpr std::uint32_t kFar = 0x40000000u;
+  // box of their ends). Integer weights with a ratio below sqrt 2 keep it a lower bound.
+  using namespace bounded_search;
+  constexpr std::uint32_t kOrth = kChamferOrthogonal, kDiag = kChamferDiagonal;
+  constexpr std::uint32_t kInf = kUnreachedDistance, kFar = kChamferFar;
   out.assign(n, kFar);
   bool any = false;
   for (int by = 0; by < bh; ++by)
@@ -74,16 +74,17 @@ bool goalDistanceLowerBounds(const KnowledgeMap& map, const BlockWindow& win,
   // Cells of blocks D apart (octile, in blocks) are at least B (D - sqrt 2) cells apart (one
   // block less along each axis), and a goal is one step from its frontier cell; every step
   // costs at least kStepCostPerCell per cell of octile length. In scaled units, with D in
-  // units of kOrth per block: B * D * 2377 / 2378 - (B + 1) * sqrt 2 * 2377, rounded down.
+  // units of kOrth per block, and C = kBoundCostPerCell: B * D * C / kOrth - (B + 1) * sqrt 2 * C,
+  // rounded down.
   constexpr std::uint64_t kSide = std::uint64_t{1} << PassageMap::kBlockShift;
   constexpr std::uint64_t kLoss =
-      static_cast<std::uint64_t>((kSide + 1) * 1.4142135623730951 * (kStepCostPerCell - 1.0)) + 1;
+      static_cast<std::uint64_t>((kSide + 1) * kSqrt2 * static_cast<double>(kBoundCostPerCell)) + 1;
   for (std::uint32_t& v : out) {
     if (v >= kFar) {  // no candidate in the window reaches it (cannot happen once one exists)
       v = kInf;
       continue;
     }
-    const std::uint64_t scaled = std::uint64_t{v} * kSide * 2377 / kOrth;
+    const std::uint64_t scaled = std::uint64_t{v} * kSide * kBoundCostPerCell / kOrth;
     v = static_cast<std::uint32_t>(scaled > kLoss ? scaled - kLoss : 0);
   }
   return true;
@@ -93,6 +94,7 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
                                      DijkstraWorkspace& ws, const FrontierSearchConfig& config,
                                      const FrontierSearchHint* hint,
                                      const std::uint8_t* allowed_goals) {
+  using namespace bounded_search;
   const double res = map.geometry().resolution;
   const int radius_cells = startSearchRadiusCells(map, config);
   KnowledgeMapView view(map, config.cross_thin_unknown);
@@ -122,28 +124,27 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
   };
   std::vector<std::uint32_t>& bounds = ws.goalBounds();
   const double side = static_cast<double>(1 << shift);
-  // First bound: the previous goal distance less the way moved since, but at least half of
-  // it, plus 8 cells (a replan's goal is usually near the last one, and the robot went along
-  // its path; it may also have backed off or been turned away), else a little above the
-  // lower bound at the start (from the blocks within 5 m); each failed attempt raises it by
-  // half. A failed attempt costs a fraction of the next one, and a far goal is found with a
-  // bound of at most 1.5 times its distance.
+  // First bound: the previous goal distance less the way moved since (the robot went along
+  // its path), but at least a share of it, plus a slack; else a little above the lower bound
+  // at the start; each failed attempt raises it. The constants and their reasons:
+  // planning/bounded_search_tuning.h.
   double bound_cells = 0.0;
   if (hint != nullptr) {
     const double dx = std::abs(hint->start.x - start.x);
     const double dy = std::abs(hint->start.y - start.y);
-    const double moved = std::max(dx, dy) + (1.4142135623730951 - 1.0) * std::min(dx, dy);
-    bound_cells = std::max(hint->distance_cells - moved, 0.5 * hint->distance_cells) + 8.0;
+    const double moved = std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+    bound_cells = std::max(hint->distance_cells - moved, kHintMinShare * hint->distance_cells) +
+                  kHintSlackCells;
   } else {
-    constexpr int kProbeBlocks = 32;
     const BlockWindow probe = windowAround(kProbeBlocks);
-    double lower_cells = side * (kProbeBlocks + 1 - 1.4142135623730951) - 1.4142135623730951;
+    // No candidate within the probe: the nearest is beyond it.
+    double lower_cells = side * (kProbeBlocks + 1 - kSqrt2) - kSqrt2;
     if (goalDistanceLowerBounds(map, probe, bounds)) {
       const std::uint32_t at_start =
           bounds[static_cast<std::size_t>(sby - probe.by0) * probe.width + (sbx - probe.bx0)];
       if (at_start != kUnreachedDistance) lower_cells = at_start / kStepCostPerCell;
     }
-    bound_cells = 1.25 * lower_cells + 32.0;
+    bound_cells = kLowerBoundFactor * lower_cells + kLowerBoundSlackCells;
   }
   // The window's bounds are copied into an array over the map's blocks, so the search reads
   // a cell's bound with no window test; the copy is undone on every way out.
@@ -172,15 +173,14 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
       map_bounds.stride * static_cast<std::size_t>(map.passage().blocksY());
   if (map_bounds.all.size() != n_blocks) map_bounds.all.assign(n_blocks, kUnreachedDistance);
   std::size_t settled = 0;
-  // Enough attempts for the bound to outgrow any map (1.5^24 > 16,000), so the plain search
-  // after them is a safety net only.
-  for (int attempt = 0; attempt < 24; ++attempt, bound_cells *= 1.5) {
+  for (int attempt = 0; attempt < kMaxAttempts; ++attempt, bound_cells *= kBoundGrowth) {
     // A cell on a shortest path to a goal within the bound has a candidate within the bound
     // of the start (start -> cell -> goal, plus one step to the frontier cell), so the blocks
     // within the bound hold all that matters; elsewhere the window only overestimates the
     // bound where no shortest path runs, and beyond it every cell is beyond the bound anyway.
-    const BlockWindow win =
-        windowAround(static_cast<int>(std::ceil(std::min(bound_cells / side, 1e8))) + 2);
+    const BlockWindow win = windowAround(
+        static_cast<int>(std::ceil(std::min(bound_cells / side, kMaxWindowRadiusBlocks))) +
+        kWindowMarginBlocks);
     goalDistanceLowerBounds(map, win, bounds);
     map_bounds.set(win, bounds);
     view.goal_bounds = map_bounds.all.data();
@@ -195,10 +195,12 @@ FrontierSearchResult closestFrontier(const KnowledgeMap& map, Cell robot_cell,
       r.cells_settled = settled;
       return r;
     }
-    // The next attempt (a bound half as large again: about 2.25 times the cells) would settle
-    // about as many cells as the known free space holds: the plain search costs no more, and
-    // ends the ladder (a goal far away, or none reachable at all, as at the end of a run).
-    if (2.25 * static_cast<double>(r.cells_settled) >= static_cast<double>(map.freeCount())) break;
+    // The next attempt would settle about as many cells as the known free space holds: the
+    // plain search costs no more, and ends the ladder (a goal far away, or none reachable at
+    // all, as at the end of a run).
+    if (kNextAttemptCellsFactor * static_cast<double>(r.cells_settled) >=
+        static_cast<double>(map.freeCount()))
+      break;
   }
   view.goal_bounds = nullptr;
   FrontierSearchResult r = closestGoal(view, robot_cell, radius_cells, res, ws);

@@ -51,6 +51,7 @@ struct FrontierSearchConfig {
   /// frontier cell the rule has not rejected exceeds a bound, raised until a goal is found
   /// (then the plain search). The goal distance is the same as without it (ties may pick
   /// another goal); the search settles far fewer cells. false = the paper's search as is.
+  /// Its tuning: planning/bounded_search_tuning.h.
   bool bounded_search = true;
 };
 
