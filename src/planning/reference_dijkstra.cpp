@@ -6,21 +6,27 @@
 #include <queue>
 #include <utility>
 
+#include "planning/dijkstra_workspace.h"
+
 namespace exsim {
 
-ReferenceDijkstraResult referenceDijkstra(const GridMask& mask, Cell start) {
-  ReferenceDijkstraResult r;
-  const double inf = std::numeric_limits<double>::infinity();
-  r.distance_cells.assign(static_cast<std::size_t>(mask.w) * static_cast<std::size_t>(mask.h), inf);
-  if (!mask.contains(start) || !mask.traversable(mask.index(start))) return r;
-  // Deliberately the obvious implementation: it is what the fast search is checked against.
+namespace {
+
+// Deliberately the obvious implementation: it is what the fast search is checked against.
+// Fills 'distance' (one per cell, preset to 'unreached') from 'start'; returns the cells
+// settled.
+template <class Cost>
+std::size_t textbookDijkstra(const GridMask& mask, Cell start, Cost orthogonal, Cost diagonal,
+                             std::vector<Cost>& distance) {
+  if (!mask.contains(start) || !mask.traversable(mask.index(start))) return 0;
   static constexpr int dx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
   static constexpr int dy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
-  using Entry = std::pair<double, std::size_t>;
+  using Entry = std::pair<Cost, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<std::uint8_t> done(r.distance_cells.size(), 0);
-  r.distance_cells[mask.index(start)] = 0.0;
-  queue.push({0.0, mask.index(start)});
+  std::vector<std::uint8_t> done(distance.size(), 0);
+  std::size_t settled = 0;
+  distance[mask.index(start)] = Cost{0};
+  queue.push({Cost{0}, mask.index(start)});
   auto free = [&](int x, int y) {
     return mask.contains({x, y}) && mask.traversable(mask.index({x, y}));
   };
@@ -29,7 +35,7 @@ ReferenceDijkstraResult referenceDijkstra(const GridMask& mask, Cell start) {
     queue.pop();
     if (done[i]) continue;
     done[i] = 1;
-    ++r.settled;
+    ++settled;
     const int x = static_cast<int>(i % static_cast<std::size_t>(mask.w));
     const int y = static_cast<int>(i / static_cast<std::size_t>(mask.w));
     for (int k = 0; k < 8; ++k) {
@@ -37,13 +43,34 @@ ReferenceDijkstraResult referenceDijkstra(const GridMask& mask, Cell start) {
       if (!free(nx, ny)) continue;
       if (k >= 4 && !(free(x + dx[k], y) && free(x, y + dy[k]))) continue;
       const std::size_t n = mask.index({nx, ny});
-      const double nd = d + (k < 4 ? 1.0 : std::sqrt(2.0));
-      if (nd < r.distance_cells[n]) {
-        r.distance_cells[n] = nd;
+      const Cost nd = d + (k < 4 ? orthogonal : diagonal);
+      if (nd < distance[n]) {
+        distance[n] = nd;
         queue.push({nd, n});
       }
     }
   }
+  return settled;
+}
+
+std::size_t cellCount(const GridMask& mask) {
+  return static_cast<std::size_t>(mask.w) * static_cast<std::size_t>(mask.h);
+}
+
+}  // namespace
+
+ReferenceDijkstraResult referenceDijkstra(const GridMask& mask, Cell start) {
+  ReferenceDijkstraResult r;
+  r.distance_cells.assign(cellCount(mask), std::numeric_limits<double>::infinity());
+  r.settled = textbookDijkstra(mask, start, 1.0, std::sqrt(2.0), r.distance_cells);
+  return r;
+}
+
+ReferenceScaledDijkstraResult referenceScaledDijkstra(const GridMask& mask, Cell start) {
+  ReferenceScaledDijkstraResult r;
+  r.scaled_distance.assign(cellCount(mask), kUnreachedDistance);
+  r.settled = textbookDijkstra(mask, start, std::uint64_t{kOrthogonalStepCost},
+                               std::uint64_t{kDiagonalStepCost}, r.scaled_distance);
   return r;
 }
 

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "mapping/knowledge_map.h"
 #include "planning/frontier_planner.h"
 #include "planning/grid_dijkstra.h"
+#include "planning/grid_mask.h"
+#include "planning/reference_dijkstra.h"
 #include "sensor/scanner.h"
 #include "support/walled_rectangles.h"
 
@@ -306,6 +309,155 @@ TEST(BoundedSearch, SettlesFewerCellsForAFarFrontier) {
   EXPECT_GT(plain.cells_settled, 15000u);  // about the disc of radius 79 cells
   EXPECT_LT(bounded.cells_settled, plain.cells_settled / 2)
       << bounded.cells_settled << " vs " << plain.cells_settled;
+}
+
+}  // namespace
+}  // namespace exsim
+
+namespace exsim {
+namespace {
+
+// A small random knowledge map at 5 cm: known free rectangles in unknown space (their edges are
+// the frontier), with known obstacles and cells left unknown (slivers) inside them.
+KnowledgeMap randomKnowledgeMap(std::mt19937_64& rng, int w, int h) {
+  MappingConfig mc;
+  mc.robot_radius_m = 0.05 * static_cast<double>(1 + rng() % 2);
+  mc.frontier.min_unknown_block_m = 0.05 * static_cast<double>(rng() % 8);
+  mc.frontier.exact_unknown_square = rng() % 2 == 0;
+  KnowledgeMap map(geom(w, h, 0.05), mc);
+  const GridGeometry& g = map.geometry();
+  const unsigned obstacle_percent = static_cast<unsigned>(rng() % 8);
+  const unsigned sliver_percent = static_cast<unsigned>(rng() % 4);
+  const int rects = 1 + static_cast<int>(rng() % 5);
+  for (int r = 0; r < rects; ++r) {
+    const int x0 = static_cast<int>(rng() % static_cast<unsigned>(w));
+    const int y0 = static_cast<int>(rng() % static_cast<unsigned>(h));
+    const int x1 = std::min(w - 1, x0 + static_cast<int>(rng() % static_cast<unsigned>(w)));
+    const int y1 = std::min(h - 1, y0 + static_cast<int>(rng() % static_cast<unsigned>(h)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const unsigned roll = static_cast<unsigned>(rng() % 100);
+        if (roll < obstacle_percent)
+          map.markOccupied(g.index({x, y}));
+        else if (roll >= obstacle_percent + sliver_percent)
+          map.markFree(g.index({x, y}));
+      }
+  }
+  return map;
+}
+
+// What a run of oracle checks saw.
+struct OracleCounts {
+  int searches = 0, found = 0, relocated = 0, pruned = 0;
+};
+
+// Random knowledge maps of 'min_side'..'max_side' cells a side, random frontier rules, goal
+// masks and starts: closestFrontier(), plain and bounded (no hint, too small, right, far too
+// large), against the oracle: the textbook Dijkstra with gridDijkstra()'s integer costs over
+// the planner's C-space (plannerTraversable) with the view's goals (valid frontier cells,
+// allowed ones only). The map view takes gridDijkstra()'s fast paths (openAround,
+// neighbourMasks, beyondBound) that a GridMask never does.
+void expectMatchesOracleOnRandomMaps(std::uint64_t seed, int trials, int min_side, int max_side,
+                                     OracleCounts& counts) {
+  std::mt19937_64 rng(seed);
+  DijkstraWorkspace ws;
+  const auto span = static_cast<unsigned>(max_side - min_side + 1);
+  for (int trial = 0; trial < trials; ++trial) {
+    const int w = min_side + static_cast<int>(rng() % span);
+    const int h = min_side + static_cast<int>(rng() % span);
+    const KnowledgeMap map = randomKnowledgeMap(rng, w, h);
+    const GridGeometry& g = map.geometry();
+    std::vector<std::uint8_t> allowed;
+    if (rng() % 3 == 0) {
+      allowed.resize(g.size());
+      for (auto& a : allowed) a = rng() % 4 != 0 ? 1 : 0;
+    }
+    const std::uint8_t* allow = allowed.empty() ? nullptr : allowed.data();
+    for (const bool cross : {true, false}) {
+      FrontierSearchConfig plain_cfg;
+      plain_cfg.bounded_search = false;
+      plain_cfg.cross_thin_unknown = cross;
+      FrontierSearchConfig bounded_cfg = plain_cfg;
+      bounded_cfg.bounded_search = true;
+      GridMask mask(w, h, false);
+      KnowledgeMapView view(map, cross);
+      view.allowed = allow;
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        mask.traversable_cells[i] = plannerTraversable(map, i, cross) ? 1 : 0;
+        mask.goal_cells[i] = view.goal(i) ? 1 : 0;
+      }
+      for (int s = 0; s < 4; ++s) {
+        const Cell start{static_cast<int>(rng() % static_cast<unsigned>(w)),
+                         static_cast<int>(rng() % static_cast<unsigned>(h))};
+        const std::string where = "trial " + std::to_string(trial) + " cross " +
+                                  std::to_string(cross) + " start " + std::to_string(start.x) +
+                                  "," + std::to_string(start.y);
+        const FrontierSearchResult plain =
+            closestFrontier(map, start, ws, plain_cfg, nullptr, allow);
+        ++counts.searches;
+        counts.relocated += plain.start_relocated ? 1 : 0;
+        double oracle_m = -1.0;  // the oracle's goal distance, < 0 if none
+        if (plain.status != FrontierSearchStatus::NoTraversableStart) {
+          ASSERT_TRUE(mask.traversable(mask.index(plain.start))) << where;
+          const ReferenceScaledDijkstraResult oracle = referenceScaledDijkstra(mask, plain.start);
+          std::uint64_t best = kUnreachedDistance;
+          for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+              const std::uint64_t d = oracle.scaled_distance[mask.index({x, y})];
+              if (d == kUnreachedDistance) continue;
+              for (const GridDirection& dir : kGridDirections) {
+                const Cell n{x + dir.dx, y + dir.dy};
+                if (mask.contains(n) && mask.goal(mask.index(n))) best = std::min(best, d);
+              }
+            }
+          if (best != kUnreachedDistance)
+            oracle_m = static_cast<double>(best) / kStepCostPerCell * g.resolution;
+        }
+        ASSERT_EQ(plain.found, oracle_m >= 0.0) << where;
+        if (plain.found) {
+          ++counts.found;
+          EXPECT_EQ(plain.distance_m, oracle_m) << where;
+        }
+        const double d_cells = plain.found ? plain.distance_m / g.resolution : 0.0;
+        const FrontierSearchHint hints[] = {
+            {start, 0.0}, {start, d_cells}, {{0, 0}, 10.0 * d_cells + 50.0}};
+        for (int k = -1; k < 3; ++k) {
+          const FrontierSearchResult r =
+              closestFrontier(map, start, ws, bounded_cfg, k < 0 ? nullptr : &hints[k], allow);
+          ASSERT_EQ(r.status, plain.status) << where << " hint " << k;
+          counts.pruned += r.cells_settled < plain.cells_settled ? 1 : 0;
+          EXPECT_EQ(r.start, plain.start) << where << " hint " << k;
+          if (!r.found) continue;
+          EXPECT_EQ(r.distance_m, plain.distance_m) << where << " hint " << k;
+          ASSERT_FALSE(r.path.empty()) << where;
+          EXPECT_EQ(r.path.front(), r.start) << where;
+          EXPECT_EQ(r.path.back(), r.goal) << where;
+          for (const Cell& c : r.path) EXPECT_TRUE(mask.traversable(mask.index(c))) << where;
+          EXPECT_NEAR(gridPathLengthCells(r.path) * g.resolution, r.distance_m, 1e-6) << where;
+          EXPECT_TRUE(mask.goal(mask.index(r.frontier))) << where;
+          EXPECT_LE(std::max(std::abs(r.frontier.x - r.goal.x), std::abs(r.frontier.y - r.goal.y)),
+                    1)
+              << where;
+        }
+      }
+    }
+  }
+}
+
+TEST(BoundedSearchProperty, MatchesTheOracleOnSmallRandomKnowledgeMaps) {
+  OracleCounts n;
+  expectMatchesOracleOnRandomMaps(4242, 200, 5, 80, n);
+  EXPECT_GT(n.found, 300);
+  EXPECT_GT(n.searches - n.found, 100);
+  EXPECT_GT(n.relocated, 20);
+}
+
+// Maps of many blocks, where the bound ladder rules cells out.
+TEST(BoundedSearchProperty, MatchesTheOracleOnLargerRandomKnowledgeMaps) {
+  OracleCounts n;
+  expectMatchesOracleOnRandomMaps(4343, 100, 100, 250, n);
+  EXPECT_GT(n.found, 150);
+  EXPECT_GT(n.pruned, 100);  // bounded searches that settled fewer cells than the plain one
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "planning/frontier_search.h"
@@ -279,68 +280,149 @@ TEST(ClosestGoal, ReportsWhyNothingWasFound) {
             FrontierSearchStatus::NoTraversableStart);
 }
 
-// Random grids: the bucket-queue search agrees with the floating-point reference.
+// A random grid of w x h cells with about 'blocked_percent' of them not traversable.
+GridMask randomGrid(std::mt19937_64& rng, int w, int h, unsigned blocked_percent) {
+  GridMask m(w, h);
+  for (auto& t : m.traversable_cells) t = (rng() % 100) < blocked_percent ? 0 : 1;
+  return m;
+}
+
+// Checks gridDijkstra() from 'start' on 'm' against the textbook Dijkstra with the same integer
+// costs (the oracle): with no goal cells, the same reachable set and exactly the same distances;
+// with goals, it stops at a closest one, with exact distances for every settled cell, and the
+// workspace's marks agree with the counts it reports.
+void expectMatchesOracle(const GridMask& m, Cell start, DijkstraWorkspace& ws,
+                         const std::string& where, int& found) {
+  GridMask open = m;
+  std::fill(open.goal_cells.begin(), open.goal_cells.end(), 0);
+  const ReferenceScaledDijkstraResult oracle = referenceScaledDijkstra(open, start);
+  const ReferenceDijkstraResult exact = referenceDijkstra(open, start);
+  ASSERT_EQ(oracle.settled, exact.settled) << where;
+
+  const GridSearchOutcome full = gridDijkstra(open, at(open, start.x, start.y), ws);
+  EXPECT_FALSE(full.found) << where;
+  EXPECT_EQ(full.settled, oracle.settled) << where;
+  EXPECT_EQ(full.queued, 0u) << where;
+  EXPECT_EQ(ws.reached(), oracle.settled) << where;
+  for (std::uint32_t i = 0; i < oracle.scaled_distance.size(); ++i) {
+    const std::uint64_t d = oracle.scaled_distance[i];
+    if (d == kUnreachedDistance) {
+      ASSERT_EQ(ws.mark(i), SearchMark::Untouched) << where << " cell " << i;
+      continue;
+    }
+    ASSERT_TRUE(ws.settled(i)) << where << " cell " << i;
+    ASSERT_EQ(ws.scaledDistance(i), d) << where << " cell " << i;
+    // The integer costs agree with exact sqrt(2) diagonals within the scaling error.
+    const double r = exact.distance_cells[i];
+    ASSERT_NEAR(ws.distanceCells(i), r, 1e-7 * r + 1e-9) << where << " cell " << i;
+  }
+
+  // The closest cell next to a goal, by the oracle.
+  std::uint64_t best = kUnreachedDistance;
+  for (int y = 0; y < m.h; ++y) {
+    for (int x = 0; x < m.w; ++x) {
+      const std::uint64_t d = oracle.scaled_distance[m.index({x, y})];
+      if (d == kUnreachedDistance) continue;
+      for (const GridDirection& dir : kGridDirections) {
+        const Cell n{x + dir.dx, y + dir.dy};
+        if (m.contains(n) && m.goal(m.index(n))) best = std::min(best, d);
+      }
+    }
+  }
+  const GridSearchOutcome o = gridDijkstra(m, at(m, start.x, start.y), ws);
+  ASSERT_EQ(o.found, best != kUnreachedDistance) << where;
+  if (!o.found) {
+    EXPECT_EQ(o.settled, oracle.settled) << where;
+    return;
+  }
+  ++found;
+  EXPECT_EQ(o.scaled_distance, best) << where;
+  EXPECT_EQ(oracle.scaled_distance[o.goal], best) << where;
+  const int gx = static_cast<int>(o.goal) % m.w, gy = static_cast<int>(o.goal) / m.w;
+  const int fx = static_cast<int>(o.frontier) % m.w, fy = static_cast<int>(o.frontier) / m.w;
+  EXPECT_TRUE(std::abs(fx - gx) <= 1 && std::abs(fy - gy) <= 1 && m.goal(o.frontier)) << where;
+  // Settled cells have their final distance, at most the goal's; queued ones a tentative one,
+  // at least the goal's; the marks add up to the reported counts.
+  std::size_t settled = 0, queued = 0;
+  for (std::uint32_t i = 0; i < oracle.scaled_distance.size(); ++i) {
+    const SearchMark mark = ws.mark(i);
+    if (mark == SearchMark::Settled) {
+      ++settled;
+      EXPECT_EQ(ws.scaledDistance(i), oracle.scaled_distance[i]) << where << " cell " << i;
+      EXPECT_LE(ws.scaledDistance(i), best) << where << " cell " << i;
+    } else if (mark == SearchMark::Queued) {
+      ++queued;
+      EXPECT_GE(ws.scaledDistance(i), oracle.scaled_distance[i]) << where << " cell " << i;
+      EXPECT_GE(ws.scaledDistance(i), best) << where << " cell " << i;
+    } else {
+      EXPECT_EQ(ws.scaledDistance(i), kUnreachedDistance) << where << " cell " << i;
+    }
+  }
+  EXPECT_EQ(settled, o.settled) << where;
+  EXPECT_EQ(queued, o.queued) << where;
+  EXPECT_EQ(ws.reached(), o.settled + o.queued) << where;
+  const std::vector<Cell> path = extractGridPath(m, ws, o.goal);
+  expectValidPath(m, path);
+  ASSERT_FALSE(path.empty()) << where;
+  EXPECT_EQ(path.front(), start) << where;
+  EXPECT_EQ(path.back(), (Cell{gx, gy})) << where;
+  EXPECT_NEAR(gridPathLengthCells(path), exact.distance_cells[o.goal],
+              1e-9 * static_cast<double>(path.size()))
+      << where;
+  const FrontierSearchResult r = closestGoal(m, start, 0, 1.0, ws);
+  ASSERT_TRUE(r.found) << where;
+  EXPECT_EQ(r.distance_m, static_cast<double>(best) / kStepCostPerCell) << where;
+  EXPECT_EQ(r.path, path) << where;
+}
+
+// Random grids of 5..80 cells a side, obstacles of 0..50 %, a few random starts each and goal
+// cells of 0..10 % of the blocked ones, one workspace throughout (as in a run, where sizes
+// rarely change): the bucket-queue search against the oracle.
 TEST(GridDijkstraProperty, MatchesReferenceOnRandomGrids) {
   std::mt19937_64 rng(20240611);
   DijkstraWorkspace ws;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int w = 10 + static_cast<int>(rng() % 40);
-    const int h = 10 + static_cast<int>(rng() % 30);
-    const unsigned density = 10 + static_cast<unsigned>(rng() % 35);  // percent blocked
-    GridMask m(w, h);
-    for (auto& t : m.traversable_cells) t = (rng() % 100) < density ? 0 : 1;
-    const Cell start{static_cast<int>(rng() % static_cast<unsigned>(w)),
-                     static_cast<int>(rng() % static_cast<unsigned>(h))};
-    m.setTraversable(start, true);
-    const ReferenceDijkstraResult ref = referenceDijkstra(m, start);
-
-    // Full search (no goals): same reachable set, same distances within the scaling error.
-    const GridSearchOutcome full = gridDijkstra(m, at(m, start.x, start.y), ws);
-    EXPECT_EQ(full.settled, ref.settled);
-    for (std::uint32_t i = 0; i < ref.distance_cells.size(); ++i) {
-      const double r = ref.distance_cells[i];
-      if (std::isinf(r)) {
-        EXPECT_EQ(ws.mark(i), SearchMark::Untouched);
-      } else {
-        ASSERT_TRUE(ws.settled(i));
-        EXPECT_NEAR(ws.distanceCells(i), r, 1e-7 * r + 1e-9) << "trial " << trial << " cell " << i;
-      }
-    }
-
-    // With a few frontier cells among the blocked ones: the goal is a closest one.
+  int searches = 0, found = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 5 + static_cast<int>(rng() % 76);
+    const int h = 5 + static_cast<int>(rng() % 76);
+    GridMask m = randomGrid(rng, w, h, static_cast<unsigned>(rng() % 51));
+    const unsigned goal_permille = static_cast<unsigned>(rng() % 101);
     for (std::size_t i = 0; i < m.goal_cells.size(); ++i)
-      if (!m.traversable_cells[i] && rng() % 20 == 0) m.goal_cells[i] = 1;
-    double best = std::numeric_limits<double>::infinity();
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const double r = ref.distance_cells[m.index({x, y})];
-        if (std::isinf(r)) continue;
-        for (const GridDirection& d : kGridDirections) {
-          const Cell n{x + d.dx, y + d.dy};
-          if (m.contains(n) && m.goal(m.index(n))) best = std::min(best, r);
-        }
-      }
+      if (!m.traversable_cells[i] && rng() % 1000 < goal_permille) m.goal_cells[i] = 1;
+    for (int s = 0; s < 3; ++s) {
+      const Cell start{static_cast<int>(rng() % static_cast<unsigned>(w)),
+                       static_cast<int>(rng() % static_cast<unsigned>(h))};
+      if (!m.traversable(m.index(start))) continue;
+      expectMatchesOracle(m, start, ws,
+                          "trial " + std::to_string(trial) + " start " + std::to_string(start.x) +
+                              "," + std::to_string(start.y),
+                          found);
+      ++searches;
+      if (HasFatalFailure()) return;
     }
-    const FrontierSearchResult res = closestGoal(m, start, 0, 1.0, ws);
-    ASSERT_EQ(res.found, !std::isinf(best)) << "trial " << trial;
-    if (!res.found) continue;
-    EXPECT_NEAR(res.distance_m, best, 1e-7 * best + 1e-9);
-    EXPECT_NEAR(ref.distance_cells[m.index(res.goal)], best, 1e-7 * best + 1e-9);
-    const int fx = std::abs(res.frontier.x - res.goal.x),
-              fy = std::abs(res.frontier.y - res.goal.y);
-    EXPECT_TRUE(fx <= 1 && fy <= 1 && m.goal(m.index(res.frontier)));
-    expectValidPath(m, res.path);
-    EXPECT_EQ(res.path.front(), start);
-    EXPECT_EQ(res.path.back(), res.goal);
-    EXPECT_NEAR(gridPathLengthCells(res.path), res.distance_m, 1e-6 * best + 1e-9);
-    // Settled cells never lie beyond the goal; queued ones never before it.
-    for (std::uint32_t i = 0; i < m.traversable_cells.size(); ++i) {
-      if (ws.mark(i) == SearchMark::Settled) {
-        EXPECT_LE(ws.distanceCells(i), res.distance_m + 1e-9);
-      } else if (ws.mark(i) == SearchMark::Queued) {
-        EXPECT_GE(ws.distanceCells(i), res.distance_m - 1e-9);
-      }
-    }
+  }
+  // Enough of both outcomes to mean something.
+  EXPECT_GT(searches, 500);
+  EXPECT_GT(found, 200);
+  EXPECT_GT(searches - found, 100);
+}
+
+// Grids large enough for the queue's streams to be compacted (more than
+// TwoStepBucketQueue::kCompactAfter consumed entries) and for many levels to be in flight.
+TEST(GridDijkstraProperty, MatchesReferenceOnLargeGrids) {
+  std::mt19937_64 rng(99);
+  DijkstraWorkspace ws;
+  int found = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const int w = 150 + static_cast<int>(rng() % 250);
+    const int h = 150 + static_cast<int>(rng() % 250);
+    GridMask m = randomGrid(rng, w, h, static_cast<unsigned>(rng() % 30));
+    for (std::size_t i = 0; i < m.goal_cells.size(); ++i)
+      if (!m.traversable_cells[i] && rng() % 5000 == 0) m.goal_cells[i] = 1;
+    const Cell start{w / 2, h / 2};
+    m.setTraversable(start, true);
+    expectMatchesOracle(m, start, ws, "large trial " + std::to_string(trial), found);
+    if (HasFatalFailure()) return;
   }
 }
 
