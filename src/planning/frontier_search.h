@@ -21,7 +21,8 @@ namespace exsim {
 // is traversable (all popped cells are) and has an 8-neighbour that is a *valid* frontier cell
 // (KnowledgeMap::isValidFrontier). A frontier cell is unknown, so the robot can never stand
 // on it; the goal is where the robot stands to look into it. That frontier cell is reported
-// too. If the start cell itself borders a valid frontier, the goal is the start (distance 0).
+// too (the goal's first such neighbour in kGridDirections order). If the start cell
+// itself borders a valid frontier, the goal is the start (distance 0).
 //
 // C-space crossing thin unknown cells: a thin-beam scanner (1 degree at 1 cm) leaves unknown
 // sliver lines between neighbouring beams beyond ~0.6 m. Known-free-only C-space (SPEC 4 read

@@ -25,7 +25,8 @@ struct GridSearchOutcome {
   bool found = false;
   /// The popped cell next to a goal (flat index), valid if found.
   std::uint32_t goal = 0;
-  /// The goal (frontier) cell that made 'goal' a goal, an 8-neighbour of it.
+  /// The goal (frontier) cell that made 'goal' a goal: its first goal 8-neighbour in
+  /// kGridDirections order.
   std::uint32_t frontier = 0;
   /// Distance of 'goal' in scaled units (kStepCostPerCell per cell).
   std::uint32_t scaled_distance = 0;

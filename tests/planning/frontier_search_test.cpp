@@ -462,3 +462,173 @@ TEST(BoundedSearchProperty, MatchesTheOracleOnLargerRandomKnowledgeMaps) {
 
 }  // namespace
 }  // namespace exsim
+
+namespace exsim {
+namespace {
+
+// The oracle's view of one search: the textbook Dijkstra with gridDijkstra()'s integer costs
+// from 'start' over the planner's C-space (plannerTraversable) with the view's goals (valid
+// frontier cells, allowed ones only), and the cells the goal may be: those next to a goal at
+// the least distance.
+struct OracleGoals {
+  GridMask mask{1, 1};
+  ReferenceScaledDijkstraResult field;
+  std::uint64_t best = kUnreachedDistance;  // the goal distance, kUnreachedDistance if none
+  std::vector<std::uint32_t> ties;          // the cells next to a goal at distance 'best'
+  bool bordersGoal(Cell c) const {
+    for (const GridDirection& dir : kGridDirections) {
+      const Cell n{c.x + dir.dx, c.y + dir.dy};
+      if (mask.contains(n) && mask.goal(mask.index(n))) return true;
+    }
+    return false;
+  }
+};
+
+OracleGoals oracleGoals(const KnowledgeMap& map, bool cross, const std::uint8_t* allowed,
+                        Cell start) {
+  const GridGeometry& g = map.geometry();
+  OracleGoals o;
+  o.mask = GridMask(g.width, g.height, false);
+  KnowledgeMapView view(map, cross);
+  view.allowed = allowed;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    o.mask.traversable_cells[i] = plannerTraversable(map, i, cross) ? 1 : 0;
+    o.mask.goal_cells[i] = view.goal(i) ? 1 : 0;
+  }
+  o.field = referenceScaledDijkstra(o.mask, start);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const std::uint64_t d = o.field.scaled_distance[o.mask.index({x, y})];
+      if (d == kUnreachedDistance || d > o.best || !o.bordersGoal({x, y})) continue;
+      if (d < o.best) o.ties.clear();
+      o.best = d;
+      o.ties.push_back(static_cast<std::uint32_t>(o.mask.index({x, y})));
+    }
+  return o;
+}
+
+// 'r' (its distance field still in 'ws') against the oracle: found iff the oracle reaches a
+// goal, the same goal distance, a goal among the equally close ones by the documented tie
+// rule (the first popped cell next to a goal: no other cell the search settled borders one;
+// the frontier cell the first goal neighbour in kGridDirections order), a legal path of that
+// length.
+void expectOracleGoal(const OracleGoals& o, const FrontierSearchResult& r,
+                      const DijkstraWorkspace& ws, double resolution, const std::string& where) {
+  ASSERT_EQ(r.found, o.best != kUnreachedDistance) << where;
+  if (!r.found) return;
+  const std::size_t goal = o.mask.index(r.goal);
+  EXPECT_EQ(r.distance_m, static_cast<double>(o.best) / kStepCostPerCell * resolution) << where;
+  EXPECT_EQ(ws.scaledDistance(goal), o.best) << where;
+  EXPECT_NE(std::find(o.ties.begin(), o.ties.end(), goal), o.ties.end())
+      << where << " goal " << r.goal.x << "," << r.goal.y;
+  Cell first_frontier{-1, -1};
+  for (const GridDirection& dir : kGridDirections) {
+    const Cell n{r.goal.x + dir.dx, r.goal.y + dir.dy};
+    if (o.mask.contains(n) && o.mask.goal(o.mask.index(n))) {
+      first_frontier = n;
+      break;
+    }
+  }
+  EXPECT_EQ(r.frontier, first_frontier) << where;
+  for (std::uint32_t i = 0; i < ws.size(); ++i) {
+    if (i == goal || !ws.settled(i)) continue;
+    const Cell c{static_cast<int>(i % static_cast<std::uint32_t>(o.mask.w)),
+                 static_cast<int>(i / static_cast<std::uint32_t>(o.mask.w))};
+    ASSERT_FALSE(o.bordersGoal(c)) << where << " settled " << c.x << "," << c.y;
+  }
+  ASSERT_FALSE(r.path.empty()) << where;
+  EXPECT_EQ(r.path.front(), r.start) << where;
+  EXPECT_EQ(r.path.back(), r.goal) << where;
+  for (const Cell& c : r.path) ASSERT_TRUE(o.mask.traversable(o.mask.index(c))) << where;
+  EXPECT_NEAR(gridPathLengthCells(r.path) * resolution, r.distance_m, 1e-6) << where;
+}
+
+// Knowledge maps as exploration makes them: among random boxes, a full scan, then the robot
+// moves to the goal and scans again, until no frontier is left. At every stop: the plain
+// search, the bounded one with the simulation's hint (the last search's start and distance)
+// and without, across thin unknown and on known free space only, against the oracle.
+TEST(BoundedSearchProperty, MatchesTheOracleMidExploration) {
+  const RotatingScanner scanner(scannerPreset("vz400"));
+  int stops = 0, found = 0, tied = 0, pruned = 0, differ = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(900 + seed);
+    auto uniform = [&rng](double lo, double hi) { return exsim_test::uniformIn(rng, lo, hi); };
+    const GridGeometry g = geom(240, 240, 0.02);
+    const TruthMap truth = exsim_test::walledRandomRectangles(rng, g, 12, 10, 220, 3, 40);
+    MappingConfig mc;
+    mc.robot_radius_m = 0.08 + 0.04 * static_cast<double>(seed % 4);
+    mc.frontier.min_unknown_block_m = 0.1 + 0.05 * static_cast<double>(seed % 3);
+    mc.frontier.exact_unknown_square = seed % 4 != 0;
+    KnowledgeMap map(g, mc);
+    // Every other map restricts the goals to an exploration area (two thirds of the width).
+    std::vector<std::uint8_t> area;
+    if (seed % 2 == 0) {
+      area.assign(g.size(), 0);
+      for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < 2 * g.width / 3; ++x) area[g.index({x, y})] = 1;
+    }
+    const std::uint8_t* allowed = area.empty() ? nullptr : area.data();
+    Pose2 pose;
+    do {
+      pose = {uniform(0.3, 4.5), uniform(0.3, 4.5), uniform(0.0, 6.28)};
+    } while (truth.at(g.toCell(pose.x, pose.y)) != CellState::Free);
+    DijkstraWorkspace ws;
+    FrontierSearchHint last[2];
+    bool has_last[2] = {false, false};
+    BeamTrace trace;
+    for (int step = 0; step < 30; ++step) {
+      for (int k = 0; k < scanner.beamsPerRevolution(); ++k)
+        if (scanner.fire(k, truth, pose, trace)) map.applyBeam(trace);
+      const Cell robot = g.toCell(pose.x, pose.y);
+      Cell next{-1, -1};
+      for (const bool cross : {true, false}) {
+        FrontierSearchConfig plain_cfg;
+        plain_cfg.bounded_search = false;
+        plain_cfg.cross_thin_unknown = cross;
+        FrontierSearchConfig bounded_cfg = plain_cfg;
+        bounded_cfg.bounded_search = true;
+        const std::string where = "seed " + std::to_string(seed) + " step " + std::to_string(step) +
+                                  " cross " + std::to_string(cross);
+        const FrontierSearchResult plain =
+            closestFrontier(map, robot, ws, plain_cfg, nullptr, allowed);
+        ++stops;
+        if (plain.status == FrontierSearchStatus::NoTraversableStart ||
+            plain.status == FrontierSearchStatus::StartOutsideMap)
+          continue;
+        const OracleGoals o = oracleGoals(map, cross, allowed, plain.start);
+        expectOracleGoal(o, plain, ws, g.resolution, where + " plain");
+        found += plain.found ? 1 : 0;
+        tied += o.ties.size() > 1 ? 1 : 0;
+        const bool hinted = has_last[cross];
+        const FrontierSearchHint* const hints[] = {hinted ? &last[cross] : nullptr, nullptr};
+        for (const FrontierSearchHint* hint : hints) {
+          const FrontierSearchResult r =
+              closestFrontier(map, robot, ws, bounded_cfg, hint, allowed);
+          EXPECT_EQ(r.status, plain.status) << where;
+          EXPECT_EQ(r.start, plain.start) << where;
+          expectOracleGoal(o, r, ws, g.resolution,
+                           where + (hint != nullptr ? " bounded, hinted" : " bounded"));
+          pruned += r.cells_settled < plain.cells_settled ? 1 : 0;
+          differ += r.found && r.goal != plain.goal ? 1 : 0;
+          if (hint == nullptr) break;  // no hint yet: one bounded search
+        }
+        if (!plain.found) continue;
+        last[cross] = {plain.start, plain.distance_m / g.resolution};
+        has_last[cross] = true;
+        if (cross) next = plain.goal;
+      }
+      if (next.x < 0) break;  // explored (as far as the planner reaches)
+      const Vec2 c = g.cellCenter(next);
+      pose = {c.x, c.y, uniform(0.0, 6.28)};
+    }
+  }
+  // 178 stops, 151 goals, 5 ties, 148 pruned searches when written.
+  EXPECT_GT(stops, 120);
+  EXPECT_GT(found, 100);
+  EXPECT_GT(tied, 2);     // stops where several cells are equally close
+  EXPECT_GT(pruned, 80);  // bounded searches that settled fewer cells than the plain one
+  RecordProperty("goals_differing_from_the_plain_search", differ);
+}
+
+}  // namespace
+}  // namespace exsim
