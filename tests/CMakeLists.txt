@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test program per module folder: tests/<module>/*_test.cpp -> exsim_<module>_tests.
 # In a unity build (the asan preset) a module's test files share batches, so their helpers in
 # anonymous namespaces must have distinct names; shared ones live in tests/support/.
-set(EXSIM_TESTS_PER_FILE planning mapping)
+set(EXSIM_TESTS_PER_FILE mapping)
 set(EXSIM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 function(exsim_test_module module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)

@@ -13,19 +13,14 @@
 #include "planning/grid_dijkstra.h"
 #include "planning/grid_mask.h"
 #include "planning/reference_dijkstra.h"
+#include "planning_test_util.h"
 #include "sensor/scanner.h"
 #include "support/walled_rectangles.h"
 
 namespace exsim {
 namespace {
 
-GridGeometry geom(int w, int h, double res) {
-  GridGeometry g;
-  g.resolution = res;
-  g.width = w;
-  g.height = h;
-  return g;
-}
+using planning_test::geom;
 
 // 40 x 20 cells of 5 cm; robot radius one cell. Known: free x in [0,29], y in [5,14], walled by
 // occupied rows y = 4 and y = 15; everything else unknown. Traversable: rows 6..13 (rows 5 and

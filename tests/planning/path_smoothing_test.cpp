@@ -10,19 +10,14 @@
 #include "planning/frontier_planner.h"
 #include "planning/frontier_search.h"
 #include "planning/grid_mask.h"
+#include "planning_test_util.h"
 #include "sensor/scanner.h"
 #include "support/walled_rectangles.h"
 
 namespace exsim {
 namespace {
 
-GridGeometry geom(int w, int h, double res) {
-  GridGeometry g;
-  g.resolution = res;
-  g.width = w;
-  g.height = h;
-  return g;
-}
+using planning_test::geom;
 
 CellPredicate maskPredicate(const GridMask& m) {
   return [&m](Cell c) { return m.contains(c) && m.traversable(m.index(c)); };
