@@ -108,9 +108,8 @@ void addRunCommands(CLI::App& app) {
     Simulation sim(world, config, makeStrategy(args->strategy, config), pose, record);
     const double prep_wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_start).count();
-    while (sim.step()) {
-    }
-    RunResult result = sim.result();
+    // run() moves the records into the result (result() would copy them).
+    RunResult result = sim.run();
     noteSmallReachableArea(*world, pose, result.metrics);
     if (!result.stuck_reason.empty())
       std::cerr << "exsim: run stuck: " << result.stuck_reason << "\n";

@@ -19,7 +19,7 @@ namespace exsim {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const fs::path target(path);
   if (target.has_parent_path()) {
     std::error_code ec;
@@ -33,7 +33,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot open for writing");
-    out << content;
+    write(out);
     out.flush();
     if (!out) throw InputError(path + ": write failed");
   }
@@ -43,6 +43,10 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     fs::remove(tmp, ec);
     throw InputError(path + ": cannot rename the temporary file into place");
   }
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  writeFileAtomically(path, [&](std::ostream& out) { out << content; });
 }
 
 namespace {
@@ -133,26 +137,27 @@ void writeRunDirectory(const std::string& dir, const RunResult& r, const SimConf
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
-  std::ostringstream traj;
-  traj << "t,x,y,theta,v_l,v_r,mode\n";
-  for (const auto& s : r.trajectory) {
-    traj << num(s.t) << ',' << num(s.pose.x) << ',' << num(s.pose.y) << ',' << num(s.pose.theta)
-         << ',' << num(s.v_left) << ',' << num(s.v_right) << ',' << robotModeName(s.mode) << '\n';
-  }
-  writeFileAtomically(dir + "/trajectory.csv", traj.str());
-  std::ostringstream tl;
-  tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage,"
-        "coverage_reachable\n";
-  for (const auto& s : r.timeline) {
-    tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
-       << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << ','
-       << num(s.coverage_reachable) << '\n';
-  }
-  writeFileAtomically(dir + "/timeline.csv", tl.str());
-  std::ostringstream ev;
-  ev << "t,kind,detail\n";
-  for (const auto& e : r.events) ev << num(e.t) << ',' << e.kind << ",\"" << e.detail << "\"\n";
-  writeFileAtomically(dir + "/events.csv", ev.str());
+  // Streamed into the files: a long run's records in a string as well would double them.
+  writeFileAtomically(dir + "/trajectory.csv", [&](std::ostream& traj) {
+    traj << "t,x,y,theta,v_l,v_r,mode\n";
+    for (const auto& s : r.trajectory) {
+      traj << num(s.t) << ',' << num(s.pose.x) << ',' << num(s.pose.y) << ',' << num(s.pose.theta)
+           << ',' << num(s.v_left) << ',' << num(s.v_right) << ',' << robotModeName(s.mode) << '\n';
+    }
+  });
+  writeFileAtomically(dir + "/timeline.csv", [&](std::ostream& tl) {
+    tl << "t,path_length_m,explored_area_m2,coverage,frontier_cells,swept_coverage,"
+          "coverage_reachable\n";
+    for (const auto& s : r.timeline) {
+      tl << num(s.t) << ',' << num(s.path_length_m) << ',' << num(s.explored_area_m2) << ','
+         << num(s.coverage) << ',' << s.frontier_cells << ',' << num(s.swept_coverage) << ','
+         << num(s.coverage_reachable) << '\n';
+    }
+  });
+  writeFileAtomically(dir + "/events.csv", [&](std::ostream& ev) {
+    ev << "t,kind,detail\n";
+    for (const auto& e : r.events) ev << num(e.t) << ',' << e.kind << ",\"" << e.detail << "\"\n";
+  });
   writeFileAtomically(dir + "/run.json", runResultJson(r, &config) + "\n");
 }
 

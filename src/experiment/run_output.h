@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 #include "sim/run_result.h"
@@ -10,6 +12,8 @@ namespace exsim {
 /// Writes 'content' to 'path' atomically: a temporary file beside it, flushed, then renamed,
 /// so a killed process never leaves a half-written file that looks whole. Throws InputError.
 void writeFileAtomically(const std::string& path, const std::string& content);
+/// The same with the content streamed by 'write' (no copy of it in memory).
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// The run's summary as one JSON object (the `exsim run` stdout contract); with 'config' the
 /// effective configuration is added under "config". 'indent' < 0 gives one line.
