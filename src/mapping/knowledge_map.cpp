@@ -27,7 +27,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   if (geometry.width <= 0 || geometry.height <= 0 || !(geometry.resolution > 0.0)) {
     throw InputError("knowledge map: expected a grid with width, height and resolution > 0");
   }
-  // Flat indices are stored as uint32 (and kNoPos is reserved).
+  // Flat indices are stored as uint32 (and 0xFFFFFFFF is reserved).
   if (geometry.size() >= std::size_t{0xFFFFFFFFu}) {
     throw InputError("knowledge map: grid of " + std::to_string(geometry.size()) +
                      " cells is too large (at most 4294967294)");
@@ -40,7 +40,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   }
   const std::size_t n = geometry.size();
   states_ = Grid<CellState>(geometry, CellState::Unknown);
-  frontier_pos_.assign(n, kNoPos);
+  frontier_pos_.reset(geometry.width, geometry.height);
   near_obstacles_.assign((n + 63) / 64, 0);
   passage_.reset(geometry.width, geometry.height);
 
@@ -162,13 +162,16 @@ void KnowledgeMap::addFullNear(int bx, int by, int delta) {
 
 std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   // The rule-failed bit is a cache of isValidFrontier, kept as is.
-  std::uint8_t p = static_cast<std::uint8_t>((isFrontier(index) ? PassageMap::kFrontier : 0) |
+  // Frontier membership from the list, not from the passage byte's own bit.
+  const Cell c = geometry_.cellAt(index);
+  const std::uint32_t* pos = frontier_pos_.find(c.x, c.y);
+  const bool frontier = pos != nullptr && *pos < frontier_.size() && frontier_[*pos] == index;
+  std::uint8_t p = static_cast<std::uint8_t>((frontier ? PassageMap::kFrontier : 0) |
                                              (passage_[index] & PassageMap::kRuleFailed));
   if (recomputeTraversable(index))
     return PassageMap::withCrossable(static_cast<std::uint8_t>(p | PassageMap::kTraversable));
   if (states_[index] != CellState::Unknown || block_ == 0 || !recomputeNoObstacleNear(index))
     return PassageMap::withCrossable(p);
-  const Cell c = geometry_.cellAt(index);
   const int b = block_;
   const bool swept = recountUnknownInBlock(c.x / b, c.y / b) < b * b;
   return PassageMap::withCrossable(
@@ -183,10 +186,60 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   const bool rejected = rejectedQuickly(i, x, y);
   passage_[i] = PassageMap::withCrossable(static_cast<std::uint8_t>(
       passage_[i] | PassageMap::kFrontier | (rejected ? PassageMap::kRuleFailed : 0)));
-  frontier_pos_[i] = static_cast<std::uint32_t>(frontier_.size());
+  frontier_pos_.add(x, y, static_cast<std::uint32_t>(frontier_.size()));
   frontier_.push_back(i);
   if (!rejected) {
     passage_.addCandidate(x, y);
+  }
+}
+
+void FrontierPositions::reset(int width, int height) {
+  tiles_x_ = static_cast<std::size_t>((width + kPageSide - 1) >> kPageShift);
+  const std::size_t tiles =
+      tiles_x_ * static_cast<std::size_t>((height + kPageSide - 1) >> kPageShift);
+  pages_.assign(tiles, nullptr);
+  counts_.assign(tiles, 0);
+  slabs_.clear();
+  free_.clear();
+}
+
+FrontierPositions& FrontierPositions::operator=(const FrontierPositions& o) {
+  if (this == &o) return *this;
+  tiles_x_ = o.tiles_x_;
+  counts_ = o.counts_;
+  pages_.assign(o.pages_.size(), nullptr);
+  slabs_.clear();
+  free_.clear();
+  for (std::size_t t = 0; t < pages_.size(); ++t) {
+    if (o.pages_[t] == nullptr) continue;
+    pages_[t] = takePage();
+    std::copy(o.pages_[t], o.pages_[t] + kPageCells, pages_[t]);
+  }
+  return *this;
+}
+
+std::uint32_t* FrontierPositions::takePage() {
+  if (free_.empty()) {
+    slabs_.push_back(std::make_unique<std::uint32_t[]>(kSlabPages * kPageCells));
+    for (std::size_t k = kSlabPages; k-- > 0;)
+      free_.push_back(slabs_.back().get() + k * kPageCells);
+  }
+  std::uint32_t* p = free_.back();
+  free_.pop_back();
+  return p;
+}
+
+void FrontierPositions::add(int x, int y, std::uint32_t pos) {
+  const std::size_t t = tile(x, y);
+  if (counts_[t]++ == 0) pages_[t] = takePage();
+  pages_[t][offset(x, y)] = pos;
+}
+
+void FrontierPositions::remove(int x, int y) {
+  const std::size_t t = tile(x, y);
+  if (--counts_[t] == 0) {
+    free_.push_back(pages_[t]);
+    pages_[t] = nullptr;
   }
 }
 
@@ -262,12 +315,17 @@ void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
   passage_[i] = PassageMap::withCrossable(
       static_cast<std::uint8_t>(passage_[i] & ~(PassageMap::kRuleFailed | PassageMap::kFrontier)));
   // Swap with the last entry: O(1), and the vector stays dense.
-  const std::uint32_t p = frontier_pos_[i];
+  const std::uint32_t p = frontier_pos_.at(x, y);
   const std::uint32_t last = frontier_.back();
   frontier_[p] = last;
-  frontier_pos_[last] = p;
+  if (last != i) {
+    // Flat indices and the width fit 32 bits: a 32-bit division is the cheaper one.
+    const std::uint32_t w = static_cast<std::uint32_t>(geometry_.width);
+    const std::uint32_t ly = last / w;
+    frontier_pos_.at(static_cast<int>(last - ly * w), static_cast<int>(ly)) = p;
+  }
   frontier_.pop_back();
-  frontier_pos_[i] = kNoPos;
+  frontier_pos_.remove(x, y);
   if (!square_pass_.empty()) square_pass_.erase(i);
 }
 
@@ -285,11 +343,11 @@ inline void KnowledgeMap::setFreeState(std::size_t i, int x, int y) {
 
 inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
   const CellState* s = states_.data().data();
-  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i), x, y);
+  if (isFrontier(i)) removeFrontier(static_cast<std::uint32_t>(i), x, y);
   // A new free cell makes its unknown 4-neighbours frontier cells; nothing else changes.
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
   auto touch = [&](std::size_t j, int jx, int jy) {
-    if (s[j] == CellState::Unknown && frontier_pos_[j] == kNoPos) {
+    if (s[j] == CellState::Unknown && !isFrontier(j)) {
       addFrontier(static_cast<std::uint32_t>(j), jx, jy);
     }
   };
@@ -300,34 +358,40 @@ inline void KnowledgeMap::fixFrontierAround(std::size_t i, int x, int y) {
 }
 
 void KnowledgeMap::flushFree() {
-  // The frontier index is large and touched a row apart along steep beams: cache misses
-  // dominate, so fetch the lines a few cells ahead (the beam's cells are all known here).
-  // Two stages: the per-cell lines kAhead cells ahead, then (once that index is in cache) the
-  // frontier vector slot a removal will write.
+  // The per-cell arrays are touched a row apart along steep beams: cache misses dominate, so
+  // fetch the lines a few cells ahead (the beam's cells are all known here). Two stages: the
+  // per-cell lines kAhead cells ahead, then (once those are in cache) the frontier position
+  // and the frontier vector slot a removal will write.
   constexpr std::size_t kAhead = 16;
   constexpr std::size_t kSlot = 6;
   const std::size_t n = pending_.size();
   if (newly_free_out_ != nullptr)
     for (const Pending& p : pending_) newly_free_out_->push_back(p.i);
   const std::size_t w = static_cast<std::size_t>(geometry_.width);
-  const std::size_t size = frontier_pos_.size();
+  const std::size_t size = passage_.size();
   const CellState* st = states_.data().data();
+  const std::uint8_t* pa = passage_.data();
   for (std::size_t k = 0; k < n; ++k) {
     if (k + kAhead < n) {
-      const std::size_t j = pending_[k + kAhead].i;
-      __builtin_prefetch(&frontier_pos_[j]);
+      const Pending& q = pending_[k + kAhead];
+      const std::size_t j = q.i;
+      __builtin_prefetch(pa + j);
+      if (const std::uint32_t* f = frontier_pos_.find(q.x, q.y)) __builtin_prefetch(f);
       if (j >= w) {
-        __builtin_prefetch(&frontier_pos_[j - w]);
+        __builtin_prefetch(pa + (j - w));
         __builtin_prefetch(st + (j - w));
       }
       if (j + w < size) {
-        __builtin_prefetch(&frontier_pos_[j + w]);
+        __builtin_prefetch(pa + (j + w));
         __builtin_prefetch(st + (j + w));
       }
     }
     if (k + kSlot < n) {
-      const std::uint32_t p = frontier_pos_[pending_[k + kSlot].i];
-      if (p != kNoPos && p < frontier_.size()) __builtin_prefetch(&frontier_[p]);
+      const Pending& q = pending_[k + kSlot];
+      if (isFrontier(q.i)) {
+        const std::uint32_t p = frontier_pos_.at(q.x, q.y);
+        if (p < frontier_.size()) __builtin_prefetch(&frontier_[p]);
+      }
     }
     fixFrontierAround(pending_[k].i, pending_[k].x, pending_[k].y);
   }
@@ -338,7 +402,7 @@ inline void KnowledgeMap::setOccupied(std::size_t i, int x, int y) {
   states_[i] = CellState::Occupied;
   ++occupied_count_;
   countKnownInTile(x, y);
-  if (frontier_pos_[i] != kNoPos) removeFrontier(static_cast<std::uint32_t>(i), x, y);
+  if (isFrontier(i)) removeFrontier(static_cast<std::uint32_t>(i), x, y);
   passage_[i] = 0;
   if (block_ > 0) countKnownInBlock(x, y);
   stampObstacle(x, y);
@@ -615,7 +679,7 @@ std::uint32_t KnowledgeMap::unknownInBlocks(int bx0, int bx1, int by0, int by1) 
 }
 
 bool KnowledgeMap::isValidFrontier(std::size_t index) const {
-  if (frontier_pos_[index] == kNoPos) return false;
+  if (!isFrontier(index)) return false;
   if (passage_[index] & PassageMap::kRuleFailed) return false;
   // Both parts only turn false as cells become known, so a failure is final and cached (in
   // the passage byte, where the search reads it too).

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -11,6 +12,61 @@
 #include "sensor/scanner.h"
 
 namespace exsim {
+
+/// The position of each frontier cell in KnowledgeMap's frontier list (which cells are
+/// frontier cells is the passage byte's kFrontier bit), in a page per tile of kPageSide x
+/// kPageSide cells that holds frontier cells: a page is taken when a tile gets its first
+/// frontier cell and given back when it loses its last. A position for every cell took 4
+/// bytes a cell; only a part of the tiles hold frontier cells at a time (docs/memory.md).
+class FrontierPositions {
+ public:
+  static constexpr int kPageShift = 4;
+  static constexpr int kPageSide = 1 << kPageShift;
+  FrontierPositions() = default;
+  // A copy has pages of its own.
+  FrontierPositions(const FrontierPositions& o) { *this = o; }
+  FrontierPositions& operator=(const FrontierPositions& o);
+  FrontierPositions(FrontierPositions&&) = default;
+  FrontierPositions& operator=(FrontierPositions&&) = default;
+  // No frontier cell on a width x height grid.
+  void reset(int width, int height);
+  // The position of frontier cell (x, y), whose tile has a page.
+  std::uint32_t& at(int x, int y) { return page(x, y)[offset(x, y)]; }
+  std::uint32_t at(int x, int y) const { return page(x, y)[offset(x, y)]; }
+  // The slot of (x, y) if its tile has a page, else null.
+  const std::uint32_t* find(int x, int y) const {
+    const std::uint32_t* p = page(x, y);
+    return p ? p + offset(x, y) : nullptr;
+  }
+  // Counts a new frontier cell (x, y) in its tile (taking a page for the first) and
+  // stores its position.
+  void add(int x, int y, std::uint32_t pos);
+  // Uncounts frontier cell (x, y) (giving the page back after the last).
+  void remove(int x, int y);
+  // Pages in use (tiles holding frontier cells) and pages allocated (in use or free).
+  std::size_t pagesInUse() const { return slabs_.size() * kSlabPages - free_.size(); }
+  std::size_t pagesAllocated() const { return slabs_.size() * kSlabPages; }
+
+ private:
+  static constexpr int kPageCells = kPageSide * kPageSide;
+  static constexpr std::size_t kSlabPages = 64;
+  std::size_t tile(int x, int y) const {
+    return static_cast<std::size_t>(y >> kPageShift) * tiles_x_ +
+           static_cast<std::size_t>(x >> kPageShift);
+  }
+  static std::size_t offset(int x, int y) {
+    return (static_cast<std::size_t>(y & (kPageSide - 1)) << kPageShift) |
+           static_cast<std::size_t>(x & (kPageSide - 1));
+  }
+  std::uint32_t* page(int x, int y) const { return pages_[tile(x, y)]; }
+  std::uint32_t* takePage();
+  std::size_t tiles_x_ = 0;
+  std::vector<std::uint32_t*> pages_;
+  std::vector<std::uint16_t> counts_;
+  // Pages are cut from slabs (stable addresses) and reused through a free list.
+  std::vector<std::unique_ptr<std::uint32_t[]>> slabs_;
+  std::vector<std::uint32_t*> free_;
+};
 
 /// The valid-frontier rule (SPEC 5): which frontier cells are "big enough for the robot to go
 /// through". See docs/valid_frontiers.md.
@@ -82,7 +138,7 @@ class KnowledgeMap {
   bool markOccupied(std::size_t index);
 
   /// Unknown cell with a 4-neighbour known free cell.
-  bool isFrontier(std::size_t index) const { return frontier_pos_[index] != kNoPos; }
+  bool isFrontier(std::size_t index) const { return passage_[index] & PassageMap::kFrontier; }
   /// Current frontier cells (flat indices), unordered.
   const std::vector<std::uint32_t>& frontierCells() const { return frontier_; }
   /// Known free and no known occupied cell within robot_radius_m (centre distance).
@@ -155,7 +211,6 @@ class KnowledgeMap {
   int recountUnknownInBlock(int bx, int by) const;
 
  private:
-  static constexpr std::uint32_t kNoPos = 0xFFFFFFFFu;
   // One span of the robot disc: cells dx in [-half, half] on row dy.
   struct Span {
     int dy;
@@ -191,9 +246,9 @@ class KnowledgeMap {
                   static_cast<std::size_t>(x >> kTileShift)];
   }
   Grid<CellState> states_;
-  // Position of each frontier cell in frontier_, kNoPos otherwise.
-  std::vector<std::uint32_t> frontier_pos_;
   std::vector<std::uint32_t> frontier_;
+  // Where each cell of frontier_ is in it.
+  FrontierPositions frontier_pos_;
   // Bit i: a known obstacle within the radius of cell i. Bits, so that stampObstacle finds
   // the few cells of a row not flagged yet 64 at a time, and the flags stay in cache.
   std::vector<std::uint64_t> near_obstacles_;
