@@ -3,7 +3,6 @@ include(GoogleTest)
 # One test program per module folder: tests/<module>/*_test.cpp -> exsim_<module>_tests.
 # In a unity build (the asan preset) a module's test files share batches, so their helpers in
 # anonymous namespaces must have distinct names; shared ones live in tests/support/.
-set(EXSIM_TESTS_PER_FILE mapping)
 set(EXSIM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 function(exsim_test_module module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
@@ -11,9 +10,6 @@ function(exsim_test_module module)
     return()
   endif()
   add_executable(exsim_${module}_tests ${sources})
-  if(module IN_LIST EXSIM_TESTS_PER_FILE)
-    set_target_properties(exsim_${module}_tests PROPERTIES UNITY_BUILD OFF)
-  endif()
   target_link_libraries(exsim_${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main exsim_warnings)
   target_include_directories(exsim_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(exsim_${module}_tests PRIVATE
