@@ -54,9 +54,14 @@ def main():
         out.append('<line x1="%.1f" y1="%d" x2="%.1f" y2="%d" stroke="#ddd"/>' % (x, T, x, H - B))
         out.append('<text x="%.1f" y="%d" text-anchor="middle">1e%d</text>' % (x, H - B + 16, e))
     for e in range(y0, y1 + 1):
-        y = sy(10 ** e)
-        out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (L, y, W - R, y))
-        out.append('<text x="%d" y="%.1f" text-anchor="end">%g</text>' % (L - 6, y + 4, 10 ** e))
+        for m in (1, 2, 5):  # a decade is a short span here: label 1, 2 and 5 of each
+            if e == y1 and m > 1:
+                break
+            y = sy(m * 10 ** e)
+            out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#%s"/>'
+                       % (L, y, W - R, y, "ddd" if m == 1 else "eee"))
+            out.append('<text x="%d" y="%.1f" text-anchor="end">%g</text>'
+                       % (L - 6, y + 4, m * 10 ** e))
     out.append('<text x="%d" y="%d" text-anchor="middle">cells explored</text>'
                % ((L + W - R) // 2, H - 12))
     out.append('<text x="16" y="%d" transform="rotate(-90 16 %d)" text-anchor="middle">'
