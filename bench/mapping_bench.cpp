@@ -229,6 +229,26 @@ void BM_MarkBeams_FirstRevolution(benchmark::State& state) {
 }
 BENCHMARK(BM_MarkBeams_FirstRevolution)->Unit(benchmark::kMillisecond)->Iterations(8);
 
+// (a'') The same with the map's construction timed too: the frontier positions are paged, so
+// what an array filled in the constructor paid up front, the pages pay during the revolution.
+void BM_MarkBeams_FirstRevolutionWithConstruction(benchmark::State& state) {
+  const RotatingScanner s(scanner());
+  const Vec2 p = poses()[0];
+  std::size_t visited = 0;
+  for (auto _ : state) {
+    auto map = std::make_unique<KnowledgeMap>(hall().geometry(), mapping());
+    visited += revolution(*map, p, s).first;
+    state.PauseTiming();
+    map.reset();
+    state.ResumeTiming();
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MarkBeams_FirstRevolutionWithConstruction)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(8);
+
 // (b') The bare loop into fresh bytes.
 void BM_BareBresenham_FirstRevolution(benchmark::State& state) {
   const RotatingScanner s(scanner());
