@@ -46,8 +46,10 @@ void addReportCommands(CLI::App& app) {
         if (ext == ".png" || ext == ".svg")
           figures.push_back(fs::relative(e.path(), a->dir).string());
       }
-      std::sort(figures.begin(), figures.end());
     }
+    // One order either way, so that the report is the same whether it drew its figures or
+    // found them.
+    std::sort(figures.begin(), figures.end());
     VerdictRule rule;
     rule.alpha = a->alpha;
     rule.similar_tolerance = a->tolerance;

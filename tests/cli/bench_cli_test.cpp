@@ -174,6 +174,9 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   for (const char* id : {"(a1)", "(a2)", "(a3)", "(b)", "(c1)", "(c2)", "(d)"})
     EXPECT_NE(md.find(std::string("### ") + id), std::string::npos) << id;
   EXPECT_NE(md.find("](figures/path_length.png)"), std::string::npos);
+  // Linking the figures already drawn gives the same report as drawing them.
+  ASSERT_EQ(exsim(dir_, "report '" + dir_.file("moved") + "' --no-figures").code, 0);
+  EXPECT_EQ(slurp(dir_.file("moved/report.md")), md);
   // Every run's ending is counted: complete + timeout + stuck = 16.
   std::size_t complete = 0, timeout = 0, stuck = 0;
   ASSERT_EQ(std::sscanf(md.c_str() + md.find("- How they ended: "),
