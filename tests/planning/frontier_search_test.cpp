@@ -341,6 +341,19 @@ KnowledgeMap randomKnowledgeMap(std::mt19937_64& rng, int w, int h) {
   return map;
 }
 
+// The plain and the bounded search, alike otherwise, with the given thin-unknown rule.
+struct SearchConfigs {
+  FrontierSearchConfig plain, bounded;
+};
+SearchConfigs plainAndBounded(bool cross_thin_unknown) {
+  SearchConfigs c;
+  c.plain.bounded_search = false;
+  c.plain.cross_thin_unknown = cross_thin_unknown;
+  c.bounded = c.plain;
+  c.bounded.bounded_search = true;
+  return c;
+}
+
 // What a run of oracle checks saw.
 struct OracleCounts {
   int searches = 0, found = 0, relocated = 0, pruned = 0;
@@ -369,11 +382,7 @@ void expectMatchesOracleOnRandomMaps(std::uint64_t seed, int trials, int min_sid
     }
     const std::uint8_t* allow = allowed.empty() ? nullptr : allowed.data();
     for (const bool cross : {true, false}) {
-      FrontierSearchConfig plain_cfg;
-      plain_cfg.bounded_search = false;
-      plain_cfg.cross_thin_unknown = cross;
-      FrontierSearchConfig bounded_cfg = plain_cfg;
-      bounded_cfg.bounded_search = true;
+      const auto [plain_cfg, bounded_cfg] = plainAndBounded(cross);
       GridMask mask(w, h, false);
       KnowledgeMapView view(map, cross);
       view.allowed = allow;
@@ -577,11 +586,7 @@ TEST(BoundedSearchProperty, MatchesTheOracleMidExploration) {
       const Cell robot = g.toCell(pose.x, pose.y);
       Cell next{-1, -1};
       for (const bool cross : {true, false}) {
-        FrontierSearchConfig plain_cfg;
-        plain_cfg.bounded_search = false;
-        plain_cfg.cross_thin_unknown = cross;
-        FrontierSearchConfig bounded_cfg = plain_cfg;
-        bounded_cfg.bounded_search = true;
+        const auto [plain_cfg, bounded_cfg] = plainAndBounded(cross);
         const std::string where = "seed " + std::to_string(seed) + " step " + std::to_string(step) +
                                   " cross " + std::to_string(cross);
         const FrontierSearchResult plain =
