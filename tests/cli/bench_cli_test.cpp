@@ -34,9 +34,9 @@ namespace fs = std::filesystem;
 using exsim_cli_test::CliRun;
 using exsim_cli_test::exsim;
 using exsim_cli_test::q;
-using exsim_cli_test::slurp;
-using exsim_cli_test::spit;
+using exsim_cli_test::readFile;
 using exsim_cli_test::TempDir;
+using exsim_cli_test::writeFile;
 
 // A 3 x 2 m room at 5 cm (60 x 40 pixels) split by a wall with a doorway at the top.
 void writeTinyMap(const TempDir& dir) {
@@ -49,10 +49,10 @@ void writeTinyMap(const TempDir& dir) {
       pgm += static_cast<char>(border || wall ? 0 : 254);
     }
   }
-  spit(dir.file("tiny.pgm"), pgm);
-  spit(dir.file("tiny.yaml"),
-       "image: tiny.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
-       "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  writeFile(dir.file("tiny.pgm"), pgm);
+  writeFile(dir.file("tiny.yaml"),
+            "image: tiny.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
 }
 
 const char* kExperiment =
@@ -99,7 +99,7 @@ class BenchCli : public ::testing::Test {
  protected:
   void SetUp() override {
     writeTinyMap(dir_);
-    spit(dir_.file("exp.yaml"), kExperiment);
+    writeFile(dir_.file("exp.yaml"), kExperiment);
   }
   TempDir dir_;
 };
@@ -111,20 +111,21 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   const CliRun two = exsim(dir_, "bench '" + dir_.file("exp.yaml") + "' --jobs 2 --out '" +
                                      dir_.file("j2") + "' --no-figures");
   ASSERT_EQ(two.code, 0) << two.err;
-  const auto a = withoutWallColumns(slurp(dir_.file("j1/runs.csv")));
-  const auto b = withoutWallColumns(slurp(dir_.file("j2/runs.csv")));
+  const auto a = withoutWallColumns(readFile(dir_.file("j1/runs.csv")));
+  const auto b = withoutWallColumns(readFile(dir_.file("j2/runs.csv")));
   ASSERT_EQ(a.size(), 1u + 2 * 2 * 4);  // header + maps x starts x strategies
   EXPECT_EQ(a, b);
   // The wall columns are really there (and were the only ones dropped).
-  EXPECT_NE(slurp(dir_.file("j1/runs.csv")).find(",planning_wall_s,wall_s"), std::string::npos);
+  EXPECT_NE(readFile(dir_.file("j1/runs.csv")).find(",planning_wall_s,wall_s"), std::string::npos);
   // Abandoned goals and the way home (issue 15) are columns too.
-  EXPECT_NE(slurp(dir_.file("j1/runs.csv")).find(",goals_abandoned,return_path_m,return_time_s,"),
-            std::string::npos);
-  EXPECT_EQ(slurp(dir_.file("j1/summary.csv")), slurp(dir_.file("j2/summary.csv")));
+  EXPECT_NE(
+      readFile(dir_.file("j1/runs.csv")).find(",goals_abandoned,return_path_m,return_time_s,"),
+      std::string::npos);
+  EXPECT_EQ(readFile(dir_.file("j1/summary.csv")), readFile(dir_.file("j2/summary.csv")));
   // Every run has its reference tour and both competitive ratios (issue 17 §2), one tour per
   // map x start on disk.
   {
-    const auto rows = withoutWallColumns(slurp(dir_.file("j1/runs.csv")));
+    const auto rows = withoutWallColumns(readFile(dir_.file("j1/runs.csv")));
     std::vector<std::string> header;
     std::stringstream hs(rows[0]);
     for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
@@ -151,7 +152,7 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   }
 
   // The experiment file travels with the results: bundled name kept, map path made absolute.
-  const std::string copy = slurp(dir_.file("j1/experiment.yaml"));
+  const std::string copy = readFile(dir_.file("j1/experiment.yaml"));
   EXPECT_NE(copy.find("lse-arena"), std::string::npos);
   EXPECT_NE(copy.find(fs::path(dir_.file("tiny.yaml")).lexically_normal().string()),
             std::string::npos)
@@ -168,7 +169,7 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   fs::rename(dir_.file("j1"), dir_.file("moved"));
   const CliRun rep = exsim(dir_, "report '" + dir_.file("moved") + "'");
   ASSERT_EQ(rep.code, 0) << rep.err;
-  const std::string md = slurp(dir_.file("moved/report.md"));
+  const std::string md = readFile(dir_.file("moved/report.md"));
   EXPECT_NE(md.find("Runs found: 16 of 16"), std::string::npos) << md.substr(0, 800);
   EXPECT_NE(md.find("## The paper's findings, tested"), std::string::npos);
   for (const char* id : {"(a1)", "(a2)", "(a3)", "(b)", "(c1)", "(c2)", "(d)"})
@@ -176,7 +177,7 @@ TEST_F(BenchCli, SameResultsForAnyNumberOfJobs) {
   EXPECT_NE(md.find("](figures/path_length.png)"), std::string::npos);
   // Linking the figures already drawn gives the same report as drawing them.
   ASSERT_EQ(exsim(dir_, "report '" + dir_.file("moved") + "' --no-figures").code, 0);
-  EXPECT_EQ(slurp(dir_.file("moved/report.md")), md);
+  EXPECT_EQ(readFile(dir_.file("moved/report.md")), md);
   // Every run's ending is counted: complete + timeout + stuck = 16.
   std::size_t complete = 0, timeout = 0, stuck = 0;
   ASSERT_EQ(std::sscanf(md.c_str() + md.find("- How they ended: "),
@@ -225,8 +226,8 @@ TEST_F(BenchCli, KilledBenchResumesToTheSameResults) {
   const CliRun resumed =
       exsim(dir_, "bench '" + exp + "' --jobs 2 --out '" + out + "' --resume --no-figures");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  EXPECT_EQ(withoutWallColumns(slurp(out + "/runs.csv")),
-            withoutWallColumns(slurp(dir_.file("full/runs.csv"))));
+  EXPECT_EQ(withoutWallColumns(readFile(out + "/runs.csv")),
+            withoutWallColumns(readFile(dir_.file("full/runs.csv"))));
   // Every run directory is whole, and no temporary file is left among the results.
   const auto dirs = runDirs(out);
   EXPECT_EQ(dirs.size(), 16u);
@@ -238,8 +239,8 @@ TEST_F(BenchCli, KilledBenchResumesToTheSameResults) {
   }
   // The trajectories of resumed runs equal the uninterrupted ones byte for byte.
   for (const auto& d : dirs) {
-    EXPECT_EQ(slurp((d / "trajectory.csv").string()),
-              slurp(dir_.file("full/runs/" + d.filename().string() + "/trajectory.csv")))
+    EXPECT_EQ(readFile((d / "trajectory.csv").string()),
+              readFile(dir_.file("full/runs/" + d.filename().string() + "/trajectory.csv")))
         << d;
   }
 }
@@ -250,7 +251,7 @@ TEST_F(BenchCli, NoReferenceLeavesTheRatiosEmpty) {
                                    dir_.file("noref") + "' --no-figures --no-reference");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir_.file("noref/reference")));
-  std::stringstream csv(slurp(dir_.file("noref/runs.csv")));
+  std::stringstream csv(readFile(dir_.file("noref/runs.csv")));
   std::string head, row;
   std::getline(csv, head);
   std::vector<std::string> header;
@@ -292,7 +293,7 @@ TEST_F(BenchCli, BadExperimentFilesFailBeforeAnyRun) {
   };
   for (const Case& c : cases) {
     const std::string file = dir_.file(std::string(c.name) + ".yaml");
-    spit(file, c.yaml);
+    writeFile(file, c.yaml);
     const std::string out = dir_.file(std::string("out_") + c.name);
     const CliRun r = exsim(dir_, "bench '" + file + "' --out '" + out + "'");
     EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
@@ -309,12 +310,12 @@ TEST_F(BenchCli, VideoOfABenchRunOfAMapFile) {
   // One start is enough here.
   std::string one = kExperiment;
   one.replace(one.find("starts: 2"), 9, "starts: 1");
-  spit(exp, one);
+  writeFile(exp, one);
   ASSERT_EQ(exsim(dir_, "bench '" + exp + "' --out '" + out + "' --no-figures").code, 0);
   const std::string run = out + "/runs/tiny__crs__000";
   ASSERT_TRUE(fs::exists(run + "/run.json"));
   // run.json names the map by its stem only; the video finds the file through experiment.yaml.
-  const nlohmann::json j = nlohmann::json::parse(slurp(run + "/run.json"));
+  const nlohmann::json j = nlohmann::json::parse(readFile(run + "/run.json"));
   EXPECT_EQ(j.at("map").get<std::string>(), "tiny");
   const double t = j.at("exploration_time_s").get<double>();
 

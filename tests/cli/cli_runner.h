@@ -12,6 +12,7 @@
 #include <iterator>
 #include <string>
 
+#include "support/file_io.h"
 #include "support/temp_dir.h"
 
 namespace exsim_cli_test {
@@ -45,18 +46,9 @@ inline CliRun runExsim(const std::string& args) {
   return r;
 }
 
+using exsim_test::readFile;
 using exsim_test::TempDir;
-
-/// The whole file as bytes ("" if it cannot be read).
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-/// Writes 'bytes' to 'path'.
-inline void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using exsim_test::writeFile;
 
 /// 's' in single quotes for the shell.
 inline std::string q(const std::string& s) {
@@ -72,8 +64,8 @@ inline CliRun exsim(const TempDir& dir, const std::string& args, const std::stri
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = readFile(out);
+  r.err = readFile(err);
   return r;
 }
 

@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 using exsim_cli_test::CliRun;
 using exsim_cli_test::exsim;
 using exsim_cli_test::q;
-using exsim_cli_test::slurp;
-using exsim_cli_test::spit;
+using exsim_cli_test::readFile;
 using exsim_cli_test::TempDir;
+using exsim_cli_test::writeFile;
 
 TEST(MapCli, MapsListsEveryBundledMapInATable) {
   TempDir dir;
@@ -107,7 +107,7 @@ TEST(MapCli, BadMapFilesExitWithCodeTwoAndNameTheFile) {
   TempDir dir;
   const std::string fields =
       "resolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  spit(dir.file("good.pgm"), std::string("P5\n2 1\n255\n") + '\0' + '\xfe');
+  writeFile(dir.file("good.pgm"), std::string("P5\n2 1\n255\n") + '\0' + '\xfe');
   struct Case {
     std::string file, content, extra_args;
   };
@@ -131,7 +131,7 @@ TEST(MapCli, BadMapFilesExitWithCodeTwoAndNameTheFile) {
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
     const std::string path = dir.file(c.file);
-    if (c.file != "missing.yaml") spit(path, c.content);
+    if (c.file != "missing.yaml") writeFile(path, c.content);
     const CliRun r =
         exsim(dir, "map show " + q(path) + " " + c.extra_args + " --out " + q(dir.file("x.png")));
     EXPECT_EQ(r.code, 2);

@@ -25,9 +25,9 @@ namespace fs = std::filesystem;
 using exsim_cli_test::CliRun;
 using exsim_cli_test::exsim;
 using exsim_cli_test::q;
-using exsim_cli_test::slurp;
-using exsim_cli_test::spit;
+using exsim_cli_test::readFile;
 using exsim_cli_test::TempDir;
+using exsim_cli_test::writeFile;
 
 // A 6 m x 6 m ROS map at 5 cm: a 3 m room (walls 0.1 m thick on x, y = 1.5 and 4.5) in free
 // space, optionally with a 1 m doorway in its east wall (y in [2.5, 3.5)). Returns the YAML.

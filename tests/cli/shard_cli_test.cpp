@@ -23,9 +23,9 @@ namespace fs = std::filesystem;
 
 using exsim_cli_test::CliRun;
 using exsim_cli_test::exsim;
-using exsim_cli_test::slurp;
-using exsim_cli_test::spit;
+using exsim_cli_test::readFile;
 using exsim_cli_test::TempDir;
+using exsim_cli_test::writeFile;
 
 // The bundled HouseExpo-format plans, a small generated family and a bundled map.
 std::string experiment() {
@@ -57,7 +57,7 @@ std::string runsCsvWithoutWall(const std::string& csv) {
 
 class ShardCli : public ::testing::Test {
  protected:
-  void SetUp() override { spit(dir_.file("exp.yaml"), experiment()); }
+  void SetUp() override { writeFile(dir_.file("exp.yaml"), experiment()); }
   // Appended, not "'" + ...: GCC 12 warns (-Wrestrict, a false positive) on that once inlined.
   std::string exp() const { return std::string("'").append(dir_.file("exp.yaml")).append("'"); }
   CliRun bench(const std::string& args) {
@@ -69,7 +69,7 @@ class ShardCli : public ::testing::Test {
 TEST_F(ShardCli, ShardsMergedEqualOneBench) {
   const CliRun whole = bench("--jobs 2 --out '" + dir_.file("whole") + "'");
   ASSERT_EQ(whole.code, 0) << whole.err;
-  const std::string expected = runsCsvWithoutWall(slurp(dir_.file("whole/runs.csv")));
+  const std::string expected = runsCsvWithoutWall(readFile(dir_.file("whole/runs.csv")));
   ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 1 + 8 * 2 * 4);
 
   std::size_t runs = 0;
@@ -77,7 +77,7 @@ TEST_F(ShardCli, ShardsMergedEqualOneBench) {
     const std::string out = dir_.file("s" + std::to_string(i));
     const CliRun r = bench("--jobs 1 --shard " + std::to_string(i) + "/3 --out '" + out + "'");
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto m = nlohmann::json::parse(slurp(out + "/shard.json"));
+    const auto m = nlohmann::json::parse(readFile(out + "/shard.json"));
     EXPECT_EQ(m["shard"], i);
     EXPECT_EQ(m["shards"], 3);
     EXPECT_EQ(m["total_runs"], 64);
@@ -89,25 +89,27 @@ TEST_F(ShardCli, ShardsMergedEqualOneBench) {
       "'" + dir_.file("s0") + "' '" + dir_.file("s1") + "' '" + dir_.file("s2") + "'";
   const CliRun merged = exsim(dir_, "merge '" + dir_.file("merged") + "' " + dirs);
   ASSERT_EQ(merged.code, 0) << merged.err;
-  EXPECT_EQ(runsCsvWithoutWall(slurp(dir_.file("merged/runs.csv"))), expected);
-  EXPECT_EQ(slurp(dir_.file("merged/summary.csv")), slurp(dir_.file("whole/summary.csv")));
-  EXPECT_EQ(slurp(dir_.file("merged/experiment.yaml")), slurp(dir_.file("whole/experiment.yaml")));
+  EXPECT_EQ(runsCsvWithoutWall(readFile(dir_.file("merged/runs.csv"))), expected);
+  EXPECT_EQ(readFile(dir_.file("merged/summary.csv")), readFile(dir_.file("whole/summary.csv")));
+  EXPECT_EQ(readFile(dir_.file("merged/experiment.yaml")),
+            readFile(dir_.file("whole/experiment.yaml")));
   // The reference tours travel too: the same files as the whole bench wrote.
   std::size_t tours = 0;
   for (const auto& e : fs::directory_iterator(dir_.file("whole/reference"))) {
     const std::string name = e.path().filename().string();
-    EXPECT_EQ(slurp(dir_.file("merged/reference/" + name)), slurp(e.path().string())) << name;
+    EXPECT_EQ(readFile(dir_.file("merged/reference/" + name)), readFile(e.path().string())) << name;
     ++tours;
   }
   EXPECT_GT(tours, 0u);
   // The expanded collection is listed in experiment.yaml.
-  const std::string copy = slurp(dir_.file("merged/experiment.yaml"));
+  const std::string copy = readFile(dir_.file("merged/experiment.yaml"));
   for (const char* name : {"exsim-he-003.json", "simple@3", "lse-arena"})
     EXPECT_NE(copy.find(name), std::string::npos) << copy;
   EXPECT_TRUE(fs::exists(dir_.file("merged/figures/path_length.png")));
   const CliRun report = exsim(dir_, "report '" + dir_.file("merged") + "' --no-figures");
   ASSERT_EQ(report.code, 0) << report.err;
-  EXPECT_NE(slurp(dir_.file("merged/report.md")).find("Runs found: 64 of 64"), std::string::npos);
+  EXPECT_NE(readFile(dir_.file("merged/report.md")).find("Runs found: 64 of 64"),
+            std::string::npos);
 }
 
 TEST_F(ShardCli, IncompleteOrMixedShardsFailNamingTheRuns) {
@@ -117,7 +119,7 @@ TEST_F(ShardCli, IncompleteOrMixedShardsFailNamingTheRuns) {
     ASSERT_EQ(r.code, 0) << r.err;
   }
   // One run of shard 1 lost, and shard 0 alone: both name exactly the missing runs.
-  const auto manifest = nlohmann::json::parse(slurp(dir_.file("s1/shard.json")));
+  const auto manifest = nlohmann::json::parse(readFile(dir_.file("s1/shard.json")));
   const std::string lost = manifest["runs"][3];
   fs::remove(dir_.file("s1/runs/" + lost + "/run.json"));
   const CliRun partial = exsim(
@@ -149,7 +151,7 @@ TEST_F(ShardCli, IncompleteOrMixedShardsFailNamingTheRuns) {
       << twice.err;
 
   // A shard of another experiment (another seed) is refused.
-  spit(dir_.file("other.yaml"), experiment() + "set: [robot.max_wheel_speed_mps=1.2]\n");
+  writeFile(dir_.file("other.yaml"), experiment() + "set: [robot.max_wheel_speed_mps=1.2]\n");
   const CliRun other =
       exsim(dir_, "bench '" + dir_.file("other.yaml") + "' --no-figures --shard 1/2 --out '" +
                       dir_.file("o1") + "'");
@@ -199,8 +201,8 @@ TEST_F(ShardCli, PeakMemoryStaysFlatAsTheCollectionGrows) {
   // about 100 MB over 6.
   auto collection = [&](int maps) {
     const std::string file = dir_.file("c" + std::to_string(maps) + ".yaml");
-    spit(file, "maps:\n  - {generate: simple, seeds: [1, " + std::to_string(maps) +
-                   "]}\nstarts: 1\nseed: 1\nstrategies: [crs]\nmap:\n  resolution_m: 0.02\n");
+    writeFile(file, "maps:\n  - {generate: simple, seeds: [1, " + std::to_string(maps) +
+                        "]}\nstarts: 1\nseed: 1\nstrategies: [crs]\nmap:\n  resolution_m: 0.02\n");
     return peakRssKb({"bench", file, "--jobs", "2", "--no-figures", "--out",
                       dir_.file("out" + std::to_string(maps))});
   };

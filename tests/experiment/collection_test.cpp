@@ -14,15 +14,15 @@
 #include "grid/error.h"
 #include "grid/map_generators.h"
 #include "sim/simulation.h"
+#include "support/file_io.h"
 #include "support/temp_dir.h"
-#include "support/text_file.h"
 
 namespace exsim {
 namespace {
 
 namespace fs = std::filesystem;
 using exsim_test::TempDir;
-using exsim_test::writeText;
+using exsim_test::writeFile;
 
 std::string houseExpo(double w, double h) {
   const std::string W = std::to_string(w), H = std::to_string(h);
@@ -34,10 +34,10 @@ const char* kTail = "starts: 1\nseed: 3\nstrategies: [ssrg, cr]\nmap:\n  resolut
 
 TEST(MapCollections, GlobAndGeneratedFamilyExpandInOrderWithNames) {
   TempDir dir;
-  writeText(dir.file("plans/b.json"), houseExpo(4, 3));
-  writeText(dir.file("plans/a.json"), houseExpo(5, 3));
-  writeText(dir.file("plans/notes.txt.bak"), "");  // does not match *.json
-  writeText(dir.file("exp.yaml"),
+  writeFile(dir.file("plans/b.json"), houseExpo(4, 3));
+  writeFile(dir.file("plans/a.json"), houseExpo(5, 3));
+  writeFile(dir.file("plans/notes.txt.bak"), "");  // does not match *.json
+  writeFile(dir.file("exp.yaml"),
             "maps:\n  - simple\n  - {files: \"plans/*.json\"}\n  - {generate: office-empty, seeds: "
             "[3, 5]}\n" +
                 std::string(kTail));
@@ -58,8 +58,8 @@ TEST(MapCollections, GlobAndGeneratedFamilyExpandInOrderWithNames) {
 
 TEST(MapCollections, BadEntriesFailWithFileLineAndKey) {
   TempDir dir;
-  writeText(dir.file("plans/a.json"), houseExpo(4, 3));
-  writeText(dir.file("plans/a.yaml"), "image: a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  writeFile(dir.file("plans/a.json"), houseExpo(4, 3));
+  writeFile(dir.file("plans/a.yaml"), "image: a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   struct Case {
     std::string maps;
     std::string expect;
@@ -78,7 +78,7 @@ TEST(MapCollections, BadEntriesFailWithFileLineAndKey) {
       {"  - simple@3\n  - {generate: simple, seeds: [2, 4]}\n", "two maps are named 'simple@3'"},
   };
   for (const Case& c : cases) {
-    writeText(dir.file("exp.yaml"), "maps:\n" + c.maps + kTail);
+    writeFile(dir.file("exp.yaml"), "maps:\n" + c.maps + kTail);
     try {
       loadExperiment(dir.file("exp.yaml"));
       ADD_FAILURE() << c.maps << ": accepted";
@@ -93,16 +93,16 @@ TEST(MapCollections, BadEntriesFailWithFileLineAndKey) {
 
 TEST(MapCollections, TheExpandedCopyLoadsToTheSameExperiment) {
   TempDir dir;
-  writeText(dir.file("plans/a.json"), houseExpo(4, 3));
+  writeFile(dir.file("plans/a.json"), houseExpo(4, 3));
   const std::string text =
       "maps:\n  - {files: \"plans/*.json\"}\n  - {generate: simple, seeds: "
       "[1, 2]}\n" +
       std::string(kTail);
-  writeText(dir.file("exp.yaml"), text);
+  writeFile(dir.file("exp.yaml"), text);
   const ExperimentSpec spec = loadExperiment(dir.file("exp.yaml"));
   const std::string copy = experimentFileCopy(spec, text);
   EXPECT_NE(copy.find("simple@2"), std::string::npos) << copy;
-  writeText(dir.file("elsewhere/experiment.yaml"), copy);
+  writeFile(dir.file("elsewhere/experiment.yaml"), copy);
   const ExperimentSpec again = loadExperiment(dir.file("elsewhere/experiment.yaml"));
   EXPECT_EQ(experimentHash(again), experimentHash(spec));
   const auto a = enumerateRuns(spec), b = enumerateRuns(again);
@@ -152,7 +152,7 @@ TEST(Shards, ContiguousSlicesOfAboutEqualCost) {
 
 TEST(Runner, HoldsAtMostOneWorldPerWorkerAndLoadsEachMapOnce) {
   TempDir dir;
-  writeText(dir.file("exp.yaml"),
+  writeFile(dir.file("exp.yaml"),
             "maps:\n  - {generate: simple, seeds: [1, 12]}\nstarts: 2\nseed: 3\nstrategies: [crs, "
             "cr]\nmap:\n  resolution_m: 0.1\n");
   const ExperimentSpec spec = loadExperiment(dir.file("exp.yaml"));

@@ -14,22 +14,22 @@
 #include "experiment/experiment.h"
 #include "experiment/report.h"
 #include "grid/error.h"
+#include "support/file_io.h"
 #include "support/temp_dir.h"
-#include "support/text_file.h"
 
 namespace exsim {
 namespace {
 
 namespace fs = std::filesystem;
-using exsim_test::readText;
+using exsim_test::readFile;
 using exsim_test::TempDir;
-using exsim_test::writeText;
+using exsim_test::writeFile;
 
 const char* kHead = "maps: [simple]\nstarts: 2\nseed: 3\nstrategies: [ssrg, cr]\n";
 
 std::string expectInputError(const std::string& text) {
   TempDir dir("exsim_variants");
-  writeText(dir.file("e.yaml"), text);
+  writeFile(dir.file("e.yaml"), text);
   try {
     loadExperiment(dir.file("e.yaml"));
   } catch (const InputError& e) {
@@ -41,7 +41,7 @@ std::string expectInputError(const std::string& text) {
 
 TEST(Variants, EachVariantIsTheConfigWithItsSettingsAndRunsTheSameStarts) {
   TempDir dir("exsim_variants");
-  writeText(dir.file("e.yaml"), std::string(kHead) +
+  writeFile(dir.file("e.yaml"), std::string(kHead) +
                                     "scanner:\n  max_range_m: 20\nvariants:\n"
                                     "  - name: safe\n    set: [guard.enabled=true]\n"
                                     "  - name: paper\n    set: [guard.enabled=false]\n"
@@ -74,8 +74,8 @@ TEST(Variants, EachVariantIsTheConfigWithItsSettingsAndRunsTheSameStarts) {
 
 TEST(Variants, AFileWithoutVariantsKeepsItsRunsAndHash) {
   TempDir dir("exsim_variants");
-  writeText(dir.file("a.yaml"), kHead);
-  writeText(dir.file("b.yaml"), std::string(kHead) + "variants:\n  - name: only\n");
+  writeFile(dir.file("a.yaml"), kHead);
+  writeFile(dir.file("b.yaml"), std::string(kHead) + "variants:\n  - name: only\n");
   const ExperimentSpec a = loadExperiment(dir.file("a.yaml"));
   const ExperimentSpec b = loadExperiment(dir.file("b.yaml"));
   ASSERT_EQ(a.variants.size(), 1u);
@@ -116,7 +116,7 @@ TEST(Variants, BadVariantsNameTheFileLineAndWhatWasExpected) {
 
 TEST(Claims, TheFileCanAddClaimsAndBadOnesAreNamed) {
   TempDir dir("exsim_variants");
-  writeText(dir.file("e.yaml"), std::string(kHead) +
+  writeFile(dir.file("e.yaml"), std::string(kHead) +
                                     "claims:\n"
                                     "  - id: quick\n    claim: cr finishes sooner than ssrg\n"
                                     "    test: less\n    metric: exploration_time_s\n"
@@ -158,7 +158,7 @@ TEST(Claims, TheFileCanAddClaimsAndBadOnesAreNamed) {
 // report puts the findings side by side.
 TEST(Variants, ABenchRunsEveryVariantAndTheReportComparesThem) {
   TempDir dir("exsim_variants");
-  writeText(dir.file("e.yaml"),
+  writeFile(dir.file("e.yaml"),
             "maps: [simple]\nstarts: 1\nseed: 3\nstrategies: [ssrg, cr]\nmap:\n  resolution_m: "
             "0.1\nvariants:\n  - name: safe\n    set: [guard.enabled=true]\n  - name: paper\n    "
             "set: [guard.enabled=false]\n");
@@ -180,14 +180,14 @@ TEST(Variants, ABenchRunsEveryVariantAndTheReportComparesThem) {
   EXPECT_TRUE(fs::exists(out + "/reference/simple__safe__000.json"));
   EXPECT_FALSE(fs::exists(out + "/reference/simple__paper__000.json"));
 
-  const std::string runs_csv = readText(out + "/runs.csv");
+  const std::string runs_csv = readFile(out + "/runs.csv");
   EXPECT_EQ(runs_csv.rfind("map,variant,strategy,start_index,", 0), 0u) << runs_csv.substr(0, 80);
   EXPECT_NE(runs_csv.find("\nsimple,paper,cr,0,"), std::string::npos);
-  const std::string summary_csv = readText(out + "/summary.csv");
+  const std::string summary_csv = readFile(out + "/summary.csv");
   EXPECT_EQ(summary_csv.rfind("map,variant,strategy,n,", 0), 0u);
   EXPECT_NE(summary_csv.find("\nsimple,safe,ssrg,1,"), std::string::npos);
 
-  writeText(out + "/experiment.yaml", readText(dir.file("e.yaml")));
+  writeFile(out + "/experiment.yaml", readFile(dir.file("e.yaml")));
   const ExperimentResults res = loadExperimentResults(out);
   ASSERT_EQ(res.records.size(), 4u);
   const ExperimentResults paper = variantResults(res, 1);

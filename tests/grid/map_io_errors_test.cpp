@@ -12,7 +12,7 @@ namespace {
 
 using test::expectInputError;
 using test::TempDir;
-using test::writeBytes;
+using test::writeFile;
 
 const std::string kGoodPgm = test::pgmBytes(2, 2, 255, {0, 254, 254, 205});
 
@@ -21,8 +21,8 @@ struct YamlCase {
   TempDir dir;
   std::string yaml;
   explicit YamlCase(const std::string& text) : yaml(dir.file("bad.yaml")) {
-    writeBytes(dir.file("m.pgm"), kGoodPgm);
-    writeBytes(yaml, text);
+    writeFile(dir.file("m.pgm"), kGoodPgm);
+    writeFile(yaml, text);
   }
 };
 
@@ -44,12 +44,12 @@ TEST(MapErrors, MissingImageFile) {
 
 TEST(MapErrors, UnreadableImage) {
   YamlCase c("image: junk.pgm\n" + kFields);
-  writeBytes(c.dir.file("junk.pgm"), "hello, I am not an image");
+  writeFile(c.dir.file("junk.pgm"), "hello, I am not an image");
   expectInputError([&] { loadRosMap(c.yaml); }, {c.yaml, "junk.pgm", "unrecognised image format"});
-  writeBytes(c.dir.file("junk.pgm"), "");
+  writeFile(c.dir.file("junk.pgm"), "");
   expectInputError([&] { loadRosMap(c.yaml); }, {"junk.pgm", "empty"});
   // A colour PPM is not a grayscale PGM.
-  writeBytes(c.dir.file("junk.pgm"), "P6\n1 1\n255\nabc");
+  writeFile(c.dir.file("junk.pgm"), "P6\n1 1\n255\nabc");
   expectInputError([&] { loadRosMap(c.yaml); }, {"junk.pgm", "P2 or P5"});
 }
 
@@ -157,14 +157,14 @@ TEST(MapErrors, BadMode) {
 TEST(MapErrors, TruncatedPgm) {
   TempDir dir;
   const std::string p = dir.file("t.pgm");
-  writeBytes(p, "P5\n4 4\n255\n0123456789");
+  writeFile(p, "P5\n4 4\n255\n0123456789");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "truncated", "16 bytes"});
-  writeBytes(p, "P5\n4 4\n");
+  writeFile(p, "P5\n4 4\n");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "truncated PGM header"});
-  writeBytes(p, "P2\n3 2\n255\n0 1 2 3 4");
+  writeFile(p, "P2\n3 2\n255\n0 1 2 3 4");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "truncated"});
   // 16-bit samples need two bytes each.
-  writeBytes(p, "P5\n2 1\n65535\n\x01\x02\x03");
+  writeFile(p, "P5\n2 1\n65535\n\x01\x02\x03");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "truncated", "4 bytes"});
 }
 
@@ -172,29 +172,29 @@ TEST(MapErrors, OversizedPgm) {
   TempDir dir;
   const std::string p = dir.file("big.pgm");
   // The header claims 10^10 pixels: refused before anything is allocated.
-  writeBytes(p, "P5\n100000 100000\n255\n\x01");
+  writeFile(p, "P5\n100000 100000\n255\n\x01");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cell limit", "max_cells"});
   // More pixel data than the header promises.
-  writeBytes(p, test::pgmBytes(2, 1, 255, {1, 2}) + "xyz");
+  writeFile(p, test::pgmBytes(2, 1, 255, {1, 2}) + "xyz");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "3 unexpected bytes"});
   // A sample above maxval.
-  writeBytes(p, test::pgmBytes(2, 1, 100, {1, 200}));
+  writeFile(p, test::pgmBytes(2, 1, 100, {1, 200}));
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "pixel (1, 0)", "above maxval 100"});
   // Header fields.
-  writeBytes(p, "P5\n2 1\n70000\nab");
+  writeFile(p, "P5\n2 1\n70000\nab");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "maxval"});
-  writeBytes(p, "P5\n2 x\n255\nab");
+  writeFile(p, "P5\n2 x\n255\nab");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "height"});
-  writeBytes(p, "P2\n2 1\n255\n1 a\n");
+  writeFile(p, "P2\n2 1\n255\n1 a\n");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "pixel value"});
 }
 
 TEST(MapErrors, ZeroSizedImage) {
   TempDir dir;
   const std::string p = dir.file("zero.pgm");
-  writeBytes(p, "P5\n0 0\n255\n");
+  writeFile(p, "P5\n0 0\n255\n");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "0 x 0"});
-  writeBytes(p, "P5\n5 0\n255\n");
+  writeFile(p, "P5\n5 0\n255\n");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "5 x 0"});
 }
 
@@ -220,24 +220,24 @@ TEST(MapErrors, CorruptPng) {
   TempDir dir;
   const std::string p = dir.file("c.png");
   // Signature, then garbage.
-  writeBytes(p, std::string("\x89PNG\r\n\x1a\n", 8) + "this is not a chunk stream at all");
+  writeFile(p, std::string("\x89PNG\r\n\x1a\n", 8) + "this is not a chunk stream at all");
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cannot read PNG"});
   // A good PNG cut in half.
   test::writeTestPng(p, 40, 40, PNG_COLOR_TYPE_RGB, 8, std::vector<unsigned>(40 * 40 * 3, 77));
-  const std::string whole = test::readBytes(p);
-  writeBytes(p, whole.substr(0, whole.size() / 2));
+  const std::string whole = test::readFile(p);
+  writeFile(p, whole.substr(0, whole.size() / 2));
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cannot read PNG"});
   // A flipped byte in the IHDR breaks its CRC.
   std::string flipped = whole;
   flipped[20] = static_cast<char>(flipped[20] ^ 0x40);
-  writeBytes(p, flipped);
+  writeFile(p, flipped);
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cannot read PNG"});
   // A header claiming 10^10 pixels is refused before the pixels are allocated.
-  writeBytes(p, pngHeaderOnly(100000, 100000));
+  writeFile(p, pngHeaderOnly(100000, 100000));
   expectInputError([&] { loadImageMap(p, 0.05); }, {p, "cell limit"});
   // Within the cell limit, but 10^8 pixels cannot come out of a 59-byte file: refused
   // before the 100 MB of rows are allocated (a fuzzing finding).
-  writeBytes(p, pngHeaderOnly(10000, 10000));
+  writeFile(p, pngHeaderOnly(10000, 10000));
   expectInputError([&] { loadImageMap(p, 0.05); },
                    {p, "promises 10000 x 10000 pixels", "more than a 59-byte file can hold"});
   // Neither may a device posing as an image (it would be read without end).
@@ -246,8 +246,8 @@ TEST(MapErrors, CorruptPng) {
 
 TEST(MapErrors, MapLargerThanTheCellLimit) {
   TempDir dir;
-  writeBytes(dir.file("m.pgm"), test::pgmBytes(10, 10, 255, std::vector<unsigned>(100, 254)));
-  writeBytes(dir.file("m.yaml"), test::rosYaml("m.pgm"));
+  writeFile(dir.file("m.pgm"), test::pgmBytes(10, 10, 255, std::vector<unsigned>(100, 254)));
+  writeFile(dir.file("m.yaml"), test::rosYaml("m.pgm"));
   MapLoadOptions opt;
   opt.max_cells = 99;
   expectInputError([&] { loadMap(dir.file("m.yaml"), opt); }, {"m.pgm", "cell limit", "max_cells"});
@@ -278,18 +278,18 @@ TEST(MapErrors, BadLoadOptions) {
 TEST(MapErrors, HouseExpo) {
   TempDir dir;
   const std::string p = dir.file("h.json");
-  writeBytes(p, R"({"verts": [[0, 0], [1, 0]]})");
+  writeFile(p, R"({"verts": [[0, 0], [1, 0]]})");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "'verts'", "at least 3", "2 points"});
-  writeBytes(p, R"({"bbox": {"min": [0, 0], "max": [1, 1]}})");
+  writeFile(p, R"({"bbox": {"min": [0, 0], "max": [1, 1]}})");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "missing 'verts'"});
-  writeBytes(p, R"({"verts": [[0, 0], [1, 0], ["a", 1]]})");
+  writeFile(p, R"({"verts": [[0, 0], [1, 0], ["a", 1]]})");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "'verts[2]'", "[x, y]"});
-  writeBytes(p, R"({"verts": [[0, 0], [1, 0], [1, 1]], "bbox": {"min": [0, 0]}})");
+  writeFile(p, R"({"verts": [[0, 0], [1, 0], [1, 1]], "bbox": {"min": [0, 0]}})");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "'bbox'"});
-  writeBytes(p, "{\"verts\": [[0, 0],\n  [1, 0] [1, 1]]}");
+  writeFile(p, "{\"verts\": [[0, 0],\n  [1, 0] [1, 1]]}");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "JSON parse error", "line 2"});
   // A number beyond a double is a parse error too, not an escaping exception (fuzzing).
-  writeBytes(p, R"({"verts": [[0, 0], [1, 0], [0, 1e3300]]})");
+  writeFile(p, R"({"verts": [[0, 0], [1, 0], [0, 1e3300]]})");
   expectInputError([&] { loadHouseExpo(p, 0.05); }, {p, "JSON parse error", "1e3300"});
   expectInputError([&] { loadHouseExpo(dir.file("none.json"), 0.05); },
                    {"none.json", "cannot open"});
@@ -297,11 +297,11 @@ TEST(MapErrors, HouseExpo) {
 
 TEST(MapErrors, UnknownFileKindAndMissingImageResolution) {
   TempDir dir;
-  writeBytes(dir.file("m.txt"), "hello");
+  writeFile(dir.file("m.txt"), "hello");
   expectInputError([&] { loadMap(dir.file("m.txt")); },
                    {dir.file("m.txt"), "not a bundled map", ".yaml"});
   expectInputError([&] { loadMap("no-such-map"); }, {"no-such-map", "not a bundled map", "simple"});
-  writeBytes(dir.file("m.pgm"), kGoodPgm);
+  writeFile(dir.file("m.pgm"), kGoodPgm);
   expectInputError([&] { loadMap(dir.file("m.pgm")); }, {dir.file("m.pgm"), "--image-resolution"});
   expectInputError([&] { loadImageMap(dir.file("m.pgm"), 0.0); },
                    {dir.file("m.pgm"), "resolution"});

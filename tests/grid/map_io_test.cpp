@@ -11,7 +11,7 @@ namespace exsim {
 namespace {
 
 using test::TempDir;
-using test::writeBytes;
+using test::writeFile;
 
 constexpr CellState F = CellState::Free;
 constexpr CellState O = CellState::Occupied;
@@ -28,8 +28,8 @@ std::vector<CellState> topDown(const Grid<CellState>& g) {
 }
 
 RawMap loadPgmWithYaml(const TempDir& dir, const std::string& pgm, const std::string& yaml) {
-  writeBytes(dir.file("m.pgm"), pgm);
-  writeBytes(dir.file("m.yaml"), yaml);
+  writeFile(dir.file("m.pgm"), pgm);
+  writeFile(dir.file("m.yaml"), yaml);
   return loadRosMap(dir.file("m.yaml"));
 }
 
@@ -70,11 +70,11 @@ TEST(RosMap, ScaleModeMakesInBetweenShadesAndTranslucentPixelsUnknown) {
   // Gray + alpha PNG. Scale: any alpha below 255 is unknown; opaque pixels as trinary.
   test::writeTestPng(dir.file("m.png"), 4, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 8,
                      {0, 255, 150, 255, 255, 255, 0, 254});
-  writeBytes(dir.file("m.yaml"), test::rosYaml("m.png", "mode: scale\n"));
+  writeFile(dir.file("m.yaml"), test::rosYaml("m.png", "mode: scale\n"));
   EXPECT_EQ(topDown(loadRosMap(dir.file("m.yaml")).cells), (std::vector<CellState>{O, U, F, U}));
   // The same image in trinary mode averages alpha in as a fourth channel (nav2):
   // (0,254): shade 254/1020 = 0.249, occ 0.751 -> occupied.
-  writeBytes(dir.file("t.yaml"), test::rosYaml("m.png", "mode: trinary\n"));
+  writeFile(dir.file("t.yaml"), test::rosYaml("m.png", "mode: trinary\n"));
   EXPECT_EQ(topDown(loadRosMap(dir.file("t.yaml")).cells), (std::vector<CellState>{O, U, F, O}));
 }
 
@@ -105,7 +105,7 @@ TEST(RosMap, AsciiPgmWithComments) {
 
 TEST(RosMap, PngColourTypesAndDepths) {
   TempDir dir;
-  writeBytes(dir.file("m.yaml"), test::rosYaml("m.png"));
+  writeFile(dir.file("m.yaml"), test::rosYaml("m.png"));
   const auto load = [&] { return topDown(loadRosMap(dir.file("m.yaml")).cells); };
   // Gray 8: as the PGM case.
   test::writeTestPng(dir.file("m.png"), 3, 1, PNG_COLOR_TYPE_GRAY, 8, {0, 205, 254});
@@ -132,19 +132,19 @@ TEST(RosMap, PngColourTypesAndDepths) {
 TEST(RosMap, OriginImagePathAndYawAreRead) {
   TempDir dir;
   std::filesystem::create_directory(dir.file("img"));
-  writeBytes(dir.file("img/a.pgm"), test::pgmBytes(2, 1, 255, {0, 254}));
-  writeBytes(dir.file("m.yaml"),
-             "image: img/a.pgm\nresolution: 0.025\norigin: [-1.5, 2.25, 0.5]\nnegate: false\n"
-             "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  writeFile(dir.file("img/a.pgm"), test::pgmBytes(2, 1, 255, {0, 254}));
+  writeFile(dir.file("m.yaml"),
+            "image: img/a.pgm\nresolution: 0.025\norigin: [-1.5, 2.25, 0.5]\nnegate: false\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   const RawMap m = loadRosMap(dir.file("m.yaml"));
   EXPECT_EQ(m.geometry.origin_x, -1.5);
   EXPECT_EQ(m.geometry.origin_y, 2.25);
   EXPECT_EQ(m.origin_yaw, 0.5);
   EXPECT_EQ(m.geometry.resolution, 0.025);
   // An absolute image path is used as is.
-  writeBytes(dir.file("abs.yaml"), "image: " + dir.file("img/a.pgm") +
-                                       "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
-                                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  writeFile(dir.file("abs.yaml"), "image: " + dir.file("img/a.pgm") +
+                                      "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_EQ(topDown(loadRosMap(dir.file("abs.yaml")).cells), (std::vector<CellState>{O, F}));
 }
 
@@ -175,7 +175,7 @@ TEST(RosMap, SaveThenLoadGivesTheSameMap) {
 
 TEST(ImageMap, PlainImageUsesDefaultThresholdsAndTheGivenResolution) {
   TempDir dir;
-  writeBytes(dir.file("a.pgm"), test::pgmBytes(3, 1, 255, {0, 205, 254}));
+  writeFile(dir.file("a.pgm"), test::pgmBytes(3, 1, 255, {0, 205, 254}));
   const RawMap m = loadImageMap(dir.file("a.pgm"), 0.1);
   EXPECT_EQ(m.geometry.resolution, 0.1);
   EXPECT_EQ(m.geometry.origin_x, 0.0);
@@ -295,7 +295,7 @@ TEST(HouseExpo, PolygonIsFreeAndEverythingElseOccupied) {
 
 TEST(LoadMap, DispatchesByExtensionAndResamples) {
   TempDir dir;
-  writeBytes(dir.file("a.pgm"), test::pgmBytes(4, 2, 255, {254, 254, 0, 254, 205, 254, 254, 254}));
+  writeFile(dir.file("a.pgm"), test::pgmBytes(4, 2, 255, {254, 254, 0, 254, 205, 254, 254, 254}));
   MapLoadOptions opt;
   opt.image_resolution_m = 0.1;
   const LoadedMap m = loadMap(dir.file("a.pgm"), opt);
@@ -313,7 +313,7 @@ TEST(LoadMap, DispatchesByExtensionAndResamples) {
   EXPECT_EQ(coarse.truth.height(), 1);
   EXPECT_EQ(coarse.truth.data(), (std::vector<CellState>{F, O}));
   // YAML and JSON by extension, case-insensitively.
-  writeBytes(dir.file("r.YAML"), test::rosYaml("a.pgm"));
+  writeFile(dir.file("r.YAML"), test::rosYaml("a.pgm"));
   EXPECT_EQ(loadMap(dir.file("r.YAML")).kind, "ros");
   const LoadedMap h = loadMap(std::string(EXSIM_TEST_DATA_DIR) + "/maps/houseexpo_l_flat.json",
                               MapLoadOptions{0.0, 0.1});
@@ -323,7 +323,7 @@ TEST(LoadMap, DispatchesByExtensionAndResamples) {
 
 TEST(RasterImage, SizeFromTheHeaderOnly) {
   TempDir dir;
-  writeBytes(dir.file("a.pgm"), test::pgmBytes(5, 3, 255, std::vector<unsigned>(15, 0)));
+  writeFile(dir.file("a.pgm"), test::pgmBytes(5, 3, 255, std::vector<unsigned>(15, 0)));
   test::writeTestPng(dir.file("b.png"), 6, 2, PNG_COLOR_TYPE_RGB, 8, std::vector<unsigned>(36, 9));
   EXPECT_EQ(readRasterSize(dir.file("a.pgm")).width, 5);
   EXPECT_EQ(readRasterSize(dir.file("a.pgm")).height, 3);

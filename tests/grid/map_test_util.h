@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "grid/error.h"
+#include "support/file_io.h"
 #include "support/temp_dir.h"
 
 namespace exsim::test {
@@ -24,17 +25,8 @@ struct TempDir : exsim_test::TempDir {
   TempDir() : exsim_test::TempDir("exsim_map_test") {}
 };
 
-/// Writes 'bytes' to 'path' as is.
-inline void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-/// Reads a whole file.
-inline std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using exsim_test::readFile;
+using exsim_test::writeFile;
 
 /// A binary PGM: header "P5\nW H\nMAXVAL\n" and the samples (1 or 2 bytes, big-endian).
 inline std::string pgmBytes(int w, int h, unsigned maxval, const std::vector<unsigned>& samples) {
@@ -104,7 +96,7 @@ struct TestPgm {
 };
 
 inline TestPgm readTestPgm(const std::string& path) {
-  const std::string b = readBytes(path);
+  const std::string b = readFile(path);
   TestPgm p;
   std::size_t i = 2;
   int fields[3] = {0, 0, 0};

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "support/file_io.h"
+
 namespace exsim::test {
 
 /// A decoded PNG as 8-bit RGB.
@@ -149,9 +151,6 @@ inline std::string checkXml(const std::string& xml, const std::string& root,
   return "";
 }
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using exsim_test::readFile;
 
 }  // namespace exsim::test

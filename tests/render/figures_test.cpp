@@ -162,7 +162,7 @@ TEST(Figures, EveryFileDecodesWithItsSizeAndContent) {
     const std::string path = (dir.path() / f).string();
     if (fs::path(f).extension() == ".svg") {
       std::string root;
-      EXPECT_EQ(test::checkXml(test::slurp(path), "svg", &root), "") << f;
+      EXPECT_EQ(test::checkXml(test::readFile(path), "svg", &root), "") << f;
       continue;
     }
     const test::DecodedPng png = test::decodePng(path);

@@ -119,7 +119,7 @@ TEST(Video, TamperedRecordingFailsLoudlyAndLeavesNoFile) {
   VideoTempDir dir;
   const std::string run = recordRun(dir.path());
   // Claim a path one millimetre longer than the run drove.
-  std::string json = test::slurp(run + "/run.json");
+  std::string json = test::readFile(run + "/run.json");
   const std::string key = "\"path_length_m\": ";
   const std::size_t at = json.find(key);
   ASSERT_NE(at, std::string::npos);

@@ -1,26 +1,25 @@
 #pragma once
 
-// Whole text files in tests: written with their folders, read back as one string.
+// Whole files in tests, as bytes: written with their folders, read back as one string.
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 #include <string>
 
 namespace exsim_test {
 
-/// Writes 'text' to 'path' (replacing it), creating the folders on the way.
-inline void writeText(const std::string& path, const std::string& text) {
+/// Writes 'bytes' to 'path' as is (replacing it), creating the folders on the way.
+inline void writeFile(const std::string& path, const std::string& bytes) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  std::ofstream(path) << text;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 /// The whole file at 'path' ("" if it cannot be read).
-inline std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace exsim_test
