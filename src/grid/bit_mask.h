@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid/large_vector.h"
+
 namespace exsim {
 
 /// One bit per cell of a grid (flat index), for the masks a world shares with its runs (the
@@ -13,7 +15,8 @@ class BitMask {
  public:
   BitMask() = default;
   /// 'cells' cells, none set.
-  explicit BitMask(std::size_t cells) : cells_(cells), words_((cells + 63) / 64, 0) {}
+  explicit BitMask(std::size_t cells)
+      : cells_(cells), words_(largeVector<std::uint64_t>((cells + 63) / 64, 0)) {}
   /// The cells where 'bytes' is nonzero.
   explicit BitMask(const std::vector<std::uint8_t>& bytes) : BitMask(bytes.size()) {
     for (std::size_t i = 0; i < bytes.size(); ++i)

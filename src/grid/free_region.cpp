@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "grid/error.h"
+#include "grid/large_vector.h"
 
 namespace exsim {
 
@@ -139,11 +140,13 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
     throw std::invalid_argument("squaredDistanceToSites: mask size does not match the grid");
   }
   const std::size_t n = is_site.size();
-  std::vector<std::int32_t> result(n, kNoSite);
+  // One array: the column pass writes its distances into the result, the row pass replaces
+  // each row by its envelope (a row's values are copied out first).
+  std::vector<std::int32_t> result = largeVector<std::int32_t>(n, kNoSite);
   if (n == 0) return result;
   // Pass 1, per column: distance to the nearest site in the same column (-1 = none), swept
   // a whole row at a time so that memory is read in order.
-  std::vector<std::int32_t> g(n, -1);
+  std::int32_t* g = result.data();
   const std::int32_t none = -1;
   for (int y = 0; y < height; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * width;
@@ -177,17 +180,17 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
   std::vector<double> f(m), out(m), z(m + 1);
   std::vector<int> v(m);
   for (int y = 0; y < height; ++y) {
+    std::int32_t* row = g + static_cast<std::size_t>(y) * width;
     f[0] = outside_is_site ? 0.0 : -1.0;
     f[m - 1] = f[0];
     for (int x = 0; x < width; ++x) {
-      const std::int32_t gv = g[static_cast<std::size_t>(y) * width + x];
+      const std::int32_t gv = row[x];
       f[x + 1] = gv < 0 ? -1.0 : static_cast<double>(gv) * gv;
     }
     envelope1d(f, m, v, z, out);
     for (int x = 0; x < width; ++x) {
       const double d = out[x + 1];
-      result[static_cast<std::size_t>(y) * width + x] =
-          d < 0 ? kNoSite : static_cast<std::int32_t>(d);
+      row[x] = d < 0 ? kNoSite : static_cast<std::int32_t>(d);
     }
   }
   return result;
@@ -204,10 +207,10 @@ std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
 
 std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   const std::int64_t r2 = robotFitThresholdCells2(radius_m, map.geometry().resolution);
-  std::vector<std::uint8_t> occupied(map.size());
+  std::vector<std::uint8_t> occupied = largeVector<std::uint8_t>(map.size());
   for (std::size_t i = 0; i < map.size(); ++i) occupied[i] = map[i] != CellState::Free;
   const auto d2 = squaredDistanceToSites(map.width(), map.height(), occupied, true);
-  std::vector<std::uint8_t> fit(map.size());
+  std::vector<std::uint8_t> fit = largeVector<std::uint8_t>(map.size());
   for (std::size_t i = 0; i < map.size(); ++i) fit[i] = !occupied[i] && d2[i] >= r2;
   return fit;
 }
@@ -221,7 +224,7 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
   const int w = map.width(), h = map.height();
   const std::int64_t r2 = robotFitThresholdCells2(robot_radius_m, map.geometry().resolution);
   std::size_t filled = 0;
-  std::vector<std::uint8_t> main_mask(map.size(), 0);
+  std::vector<std::uint8_t> main_mask = largeVector<std::uint8_t>(map.size(), 0);
   bool have_main = false;
   // Each round removes at least one robot-fitting cell, so this ends.
   for (;;) {
@@ -238,22 +241,29 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
     if (rc.sizes.size() == 1) break;
     // Fill the other pockets: every cell a robot centred in them could touch, except the
     // cells a robot in the main region touches, so the main region keeps its clearance.
-    std::vector<std::uint8_t> other(map.size(), 0);
+    std::vector<std::uint8_t> other = largeVector<std::uint8_t>(map.size(), 0);
     rc.paint(w, other, [&](std::int32_t c) { return c != main; });
     const auto d_main = squaredDistanceToSites(w, h, main_mask, false);
     const auto d_other = squaredDistanceToSites(w, h, other, false);
+    // The cells filled outside the pockets are at least the radius from every main cell, so
+    // only a pocket cell nearer than that can take clearance from the main region. Without
+    // one, the robot fits exactly the main region now (filling makes no cell fit), and the
+    // next round would find it alone: done without it.
+    bool main_kept = true;
     for (std::size_t i = 0; i < map.size(); ++i) {
       if (map[i] != CellState::Free) continue;
       if (other[i] || (d_other[i] < r2 && d_main[i] >= r2)) {
+        if (other[i] && d_main[i] < r2) main_kept = false;
         map[i] = CellState::Occupied;
         ++filled;
       }
     }
+    if (main_kept) break;
   }
   // Keep the 4-connected free components holding the main region (there is one: the main
   // region is 8-connected and the cells beside a diagonal step are free), or, when nothing
   // fits the robot, the largest free component.
-  std::vector<std::uint8_t> free_mask(map.size());
+  std::vector<std::uint8_t> free_mask = largeVector<std::uint8_t>(map.size());
   for (std::size_t i = 0; i < map.size(); ++i) free_mask[i] = map[i] == CellState::Free;
   const RunComponents fc = labelRuns(w, h, free_mask, false);
   std::vector<std::uint8_t> keep(fc.sizes.size(), 0);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "grid/grid_geometry.h"
+#include "grid/large_vector.h"
 
 namespace exsim {
 
@@ -13,7 +14,7 @@ class Grid {
  public:
   Grid() = default;
   explicit Grid(const GridGeometry& geometry, T fill = T{})
-      : geometry_(geometry), cells_(geometry.size(), fill) {}
+      : geometry_(geometry), cells_(largeVector(geometry.size(), fill)) {}
   /// A grid over 'geometry' holding 'cells' (one per cell, row-major).
   Grid(const GridGeometry& geometry, std::vector<T>&& cells)
       : geometry_(geometry), cells_(std::move(cells)) {}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "grid/large_vector.h"
+
 namespace exsim {
 
 void DijkstraWorkspace::begin(int width, int height) {
@@ -10,7 +12,7 @@ void DijkstraWorkspace::begin(int width, int height) {
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   if (width != width_ || n != dist_.size()) {
     // Only a new grid shape costs an allocation.
-    dist_.assign(n, kUnreachedDistance);
+    assignLarge(dist_, n, kUnreachedDistance);
   } else if (x_lo_ <= x_hi_) {
     // Reset the rows of the last search's bounding box: sequential writes, and no per-cell
     // bookkeeping in the search loop beyond four comparisons per reached cell.

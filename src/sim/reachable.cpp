@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "grid/flood_fill.h"
+#include "grid/large_vector.h"
 #include "sensor/beam_walk.h"
 #include "sim/world.h"
 
@@ -55,7 +56,7 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
   const GridGeometry& g = truth.geometry();
   const double rc = cspace_radius_m / g.resolution;
   const auto r2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
-  std::vector<std::uint8_t> mask(truth.size(), 0);
+  std::vector<std::uint8_t> mask = largeVector<std::uint8_t>(truth.size(), 0);
   if (!clearance2 || r2 >= World::kClearance2Max) {
     std::vector<std::uint8_t> occ(truth.size());
     for (std::size_t i = 0; i < truth.size(); ++i) occ[i] = truth[i] == CellState::Occupied;
@@ -102,7 +103,7 @@ std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius
 std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m,
                                       const Grid<std::uint16_t>* clearance2) {
   const GridGeometry& g = truth.geometry();
-  std::vector<std::uint8_t> out(truth.size(), 0);
+  std::vector<std::uint8_t> out = largeVector<std::uint8_t>(truth.size(), 0);
   if (!g.contains(start)) return out;
   std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance2);
   const double rc = cspace_radius_m / g.resolution;
@@ -189,7 +190,7 @@ struct Carried {
 // One bit per cell.
 class BitPlane {
  public:
-  explicit BitPlane(std::size_t n) : words_((n + 63) / 64, 0) {}
+  explicit BitPlane(std::size_t n) : words_(largeVector<std::uint64_t>((n + 63) / 64, 0)) {}
   bool get(std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
   void set(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
 
@@ -209,7 +210,10 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   const GridGeometry& g = truth.geometry();
   // Bytes while growing (the loops below read them cell by cell), bits in the result.
   std::vector<std::uint8_t> reach = componentOf(truth, start, cspace_radius_m, clearance2);
-  std::vector<std::uint8_t> obs = reach;  // R is part of it
+  std::vector<std::uint8_t> obs;  // R is part of it
+  obs.reserve(reach.size());
+  adviseHugePages(obs.data(), reach.size());
+  obs.assign(reach.begin(), reach.end());
   auto done = [&] {
     r.reachable = BitMask(reach);
     reach = {};

@@ -8,6 +8,7 @@
 
 #include "grid/error.h"
 #include "grid/flood_fill.h"
+#include "grid/large_vector.h"
 
 namespace exsim {
 
@@ -58,7 +59,7 @@ void squaredDistanceTransformInto(int width, int height, IsSite is_site, bool bo
                                   std::vector<float>& out) {
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const float none = std::numeric_limits<float>::infinity();
-  out.assign(n, none);
+  assignLarge(out, n, none);
   // Columns, upwards then downwards: the distance in cells to the nearest site of the column
   // (the border one cell beyond the grid, if it is a site).
   {
@@ -122,7 +123,7 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   std::vector<float> d2;
   squaredDistanceTransformInto(
       g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
-  std::vector<std::uint16_t> c2(d2.size());
+  std::vector<std::uint16_t> c2 = largeVector<std::uint16_t>(d2.size());
   for (std::size_t i = 0; i < d2.size(); ++i)
     c2[i] = static_cast<std::uint16_t>(std::min(d2[i], static_cast<float>(kClearance2Max)));
   d2 = {};
@@ -217,7 +218,8 @@ std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
   return r;
 }
 
-CellSet::CellSet(std::size_t cells) : cells_(cells), words_((cells + 63) / 64, 0) {}
+CellSet::CellSet(std::size_t cells)
+    : cells_(cells), words_(largeVector<std::uint64_t>((cells + 63) / 64, 0)) {}
 
 void CellSet::finish() {
   before_.assign((words_.size() + kWordsPerCount - 1) / kWordsPerCount, 0);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -127,6 +128,123 @@ TEST(KeepMainFreeRegion, FillsRoomsBehindTooNarrowGapsAndIsolatedPockets) {
   TruthMap again = m;
   EXPECT_EQ(keepMainFreeRegion(again, 2.0), 0u);
   EXPECT_EQ(again, m);
+}
+
+// Components of 'mask' (8- or 4-connected), numbered in row-major order of their first cell
+// (as keepMainFreeRegion numbers them), with their sizes.
+std::vector<int> labelComponents(int w, int h, const std::vector<std::uint8_t>& mask, bool eight,
+                                 std::vector<std::size_t>& sizes) {
+  std::vector<int> label(mask.size(), -1);
+  sizes.clear();
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < mask.size(); ++seed) {
+    if (!mask[seed] || label[seed] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    label[seed] = id;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++sizes.back();
+      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if ((dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0)) continue;
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
+          if (mask[j] && label[j] < 0) {
+            label[j] = id;
+            stack.push_back(j);
+          }
+        }
+    }
+  }
+  return label;
+}
+
+// keepMainFreeRegion as its comment states it, round after round until one region is left,
+// by plain flood fills: the oracle for the fast version's shortcuts.
+void keepMainFreeRegionByRounds(TruthMap& m, double radius) {
+  const int w = m.width(), h = m.height();
+  const std::int64_t r2 = robotFitThresholdCells2(radius, m.geometry().resolution);
+  std::vector<std::uint8_t> main_mask(m.size(), 0);
+  bool have_main = false;
+  std::vector<std::size_t> sizes;
+  for (;;) {
+    const std::vector<int> label = labelComponents(w, h, robotFitMask(m, radius), true, sizes);
+    if (sizes.empty()) break;
+    const int main = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    std::vector<std::uint8_t> other(m.size(), 0);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      main_mask[i] = label[i] == main;
+      other[i] = label[i] >= 0 && label[i] != main;
+    }
+    have_main = true;
+    if (sizes.size() == 1) break;
+    const auto d_main = squaredDistanceToSites(w, h, main_mask, false);
+    const auto d_other = squaredDistanceToSites(w, h, other, false);
+    for (std::size_t i = 0; i < m.size(); ++i)
+      if (m[i] == CellState::Free && (other[i] || (d_other[i] < r2 && d_main[i] >= r2)))
+        m[i] = CellState::Occupied;
+  }
+  std::vector<std::uint8_t> free_mask(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i) free_mask[i] = m[i] == CellState::Free;
+  const std::vector<int> label = labelComponents(w, h, free_mask, false, sizes);
+  std::vector<std::uint8_t> keep(sizes.size(), 0);
+  if (have_main) {
+    for (std::size_t i = 0; i < m.size(); ++i)
+      if (main_mask[i] && label[i] >= 0) keep[static_cast<std::size_t>(label[i])] = 1;
+  } else if (!sizes.empty()) {
+    keep[static_cast<std::size_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin())] =
+        1;
+  }
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (label[i] >= 0 && !keep[static_cast<std::size_t>(label[i])]) m[i] = CellState::Occupied;
+}
+
+// On random maps with many pockets, some nearer the main region than the radius (which takes
+// more than one round): the same map as the rounds written out, one region left, and a
+// second call fills nothing.
+TEST(KeepMainFreeRegion, MatchesTheRoundsWrittenOutOnRandomMaps) {
+  std::mt19937_64 rng(19);
+  int several_regions = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int w = 12 + static_cast<int>(rng() % 40), h = 12 + static_cast<int>(rng() % 30);
+    GridGeometry g;
+    g.resolution = 1.0;
+    g.width = w;
+    g.height = h;
+    TruthMap m(g, CellState::Free);
+    // Walls as random segments, a cell or two thick, most with a door a little narrower or
+    // wider than the robot (the jambs of a door a little too narrow take clearance from both
+    // sides: the pockets' filling then reaches the main region, and one more round follows).
+    const int walls = 3 + static_cast<int>(rng() % 14);
+    for (int k = 0; k < walls; ++k) {
+      const int x0 = static_cast<int>(rng() % w), y0 = static_cast<int>(rng() % h);
+      const bool vertical = rng() % 2 == 0;
+      const int len = 3 + static_cast<int>(rng() % 30), thick = 1 + static_cast<int>(rng() % 2);
+      const int door_at = static_cast<int>(rng() % len), door = static_cast<int>(rng() % 9);
+      for (int a = 0; a < len; ++a) {
+        if (a >= door_at && a < door_at + door) continue;
+        for (int t = 0; t < thick; ++t) {
+          const Cell c = vertical ? Cell{x0 + t, y0 + a} : Cell{x0 + a, y0 + t};
+          if (m.contains(c)) m.at(c) = CellState::Occupied;
+        }
+      }
+    }
+    const double radius = 1.0 + static_cast<double>(rng() % 30) / 10.0;
+    several_regions += countRobotRegions(m, radius) > 1;
+    TruthMap expected = m;
+    keepMainFreeRegionByRounds(expected, radius);
+    keepMainFreeRegion(m, radius);
+    ASSERT_EQ(m, expected) << "trial " << trial;
+    EXPECT_LE(countRobotRegions(m, radius), 1) << "trial " << trial;
+    TruthMap again = m;
+    EXPECT_EQ(keepMainFreeRegion(again, radius), 0u) << "trial " << trial;
+  }
+  EXPECT_GT(several_regions, 50);  // the maps do exercise the filling
 }
 
 }  // namespace

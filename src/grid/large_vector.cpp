@@ -1,0 +1,21 @@
+#include "grid/large_vector.h"
+
+#include <sys/mman.h>
+
+#include <cstdint>
+
+namespace exsim {
+
+void adviseHugePages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  // Below two huge pages the aligned part is at most one page: not worth a system call.
+  if (data == nullptr || bytes < 2 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t lo = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t hi = (begin + bytes) & ~(kHuge - 1);
+  if (hi <= lo) return;
+  // A hint only: an error (THP compiled out, an old kernel) leaves ordinary pages.
+  (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
+}  // namespace exsim
