@@ -13,6 +13,7 @@
 
 #include "experiment/run_output.h"
 #include "grid/error.h"
+#include "grid/format_number.h"
 
 namespace exsim {
 
@@ -87,9 +88,7 @@ std::vector<SummaryRow> summarize(const ExperimentSpec& spec,
 namespace {
 
 std::string f6(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
+  return formatFixed(v, 6);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grid/error.h"
+#include "grid/format_number.h"
 #include "strategy/strategy.h"
 
 namespace exsim {
@@ -116,9 +117,7 @@ nlohmann::ordered_json resultObject(const RunResult& r) {
 }
 
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
+  return formatFixed(v, 6);
 }
 
 }  // namespace

@@ -19,4 +19,12 @@ std::string formatNumber(double v) {
   return std::string(buf, end);
 }
 
+std::string formatFixed(double v, int digits) {
+  // The largest double has 309 digits before the point.
+  char buf[309 + 2 + 17 + 1];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits);
+  if (ec != std::errc()) return "nan";
+  return std::string(buf, end);
+}
+
 }  // namespace exsim
