@@ -196,6 +196,81 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
   return result;
 }
 
+std::vector<std::uint8_t> sitesWithin(int width, int height,
+                                      const std::vector<std::uint8_t>& is_site,
+                                      bool outside_is_site, std::int64_t r2) {
+  if (width < 0 || height < 0 ||
+      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("sitesWithin: mask size does not match the grid");
+  }
+  const std::size_t n = is_site.size();
+  std::vector<std::uint8_t> near = largeVector<std::uint8_t>(n, 0);
+  if (n == 0 || r2 <= 0) return near;
+  // A vertical distance g blocks only while g^2 < r2; 'cap' stands for every larger one (and
+  // for no site in the column), and no distance within the grid exceeds height + 1.
+  std::int64_t cap = 0;
+  while (cap * cap < r2 && cap <= height + 1) ++cap;
+  // The half-width each vertical distance blocks along its row: the largest t with
+  // t^2 + g^2 < r2 (0 <= t), so that the cells x' - t .. x' + t have the site nearer than
+  // the radius; -1 for the cap.
+  std::vector<std::int64_t> half(static_cast<std::size_t>(cap) + 1, -1);
+  for (std::int64_t g = 0; g < cap; ++g) {
+    std::int64_t t = static_cast<std::int64_t>(std::sqrt(static_cast<double>(r2 - g * g)));
+    while (t > 0 && t * t + g * g >= r2) --t;
+    while ((t + 1) * (t + 1) + g * g < r2) ++t;
+    half[static_cast<std::size_t>(g)] = t;
+  }
+  // Pass 1, per column: the vertical distance to the nearest site, capped (rows in order).
+  const auto capped = static_cast<std::int32_t>(cap);
+  std::vector<std::int32_t> g = largeVector<std::int32_t>(n, capped);
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      std::int32_t d;
+      if (is_site[i])
+        d = 0;
+      else if (y > 0)
+        d = g[i - width] + 1;
+      else
+        d = outside_is_site ? 1 : capped;
+      g[i] = std::min(d, capped);
+    }
+  }
+  for (int y = height - 1; y >= 0; --y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      const std::int32_t below = y + 1 < height ? g[i + width] + 1 : (outside_is_site ? 1 : capped);
+      g[i] = std::min({g[i], below, capped});
+    }
+  }
+  // Pass 2, per row: cell x is near if some column x' blocks it, x' - half <= x <= x' + half:
+  // the largest right end of the columns up to x, and the smallest left end from x on. The
+  // outside columns -1 and width are sites at distance 0 when asked.
+  const std::int64_t h0 = outside_is_site ? half[0] : -1;
+  std::vector<std::int64_t> left_end(static_cast<std::size_t>(width) + 1);
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    const std::int32_t* gr = g.data() + row;
+    std::uint8_t* out = near.data() + row;
+    const std::int64_t none = std::numeric_limits<std::int64_t>::max() / 2;
+    std::int64_t lo = h0 >= 0 ? static_cast<std::int64_t>(width) - h0 : none;
+    for (int x = width - 1; x >= 0; --x) {
+      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
+      if (hw >= 0) lo = std::min(lo, static_cast<std::int64_t>(x) - hw);
+      left_end[static_cast<std::size_t>(x)] = lo;
+    }
+    std::int64_t hi = h0 >= 0 ? -1 + h0 : -none;
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
+      if (hw >= 0) hi = std::max(hi, static_cast<std::int64_t>(x) + hw);
+      out[x] = hi >= x || left_end[static_cast<std::size_t>(x)] <= x;
+    }
+  }
+  return near;
+}
+
 std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
   if (!(radius_m > 0) || !std::isfinite(radius_m) || !(resolution_m > 0) ||
       !std::isfinite(resolution_m)) {
@@ -209,9 +284,8 @@ std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   const std::int64_t r2 = robotFitThresholdCells2(radius_m, map.geometry().resolution);
   std::vector<std::uint8_t> occupied = largeVector<std::uint8_t>(map.size());
   for (std::size_t i = 0; i < map.size(); ++i) occupied[i] = map[i] != CellState::Free;
-  const auto d2 = squaredDistanceToSites(map.width(), map.height(), occupied, true);
-  std::vector<std::uint8_t> fit = largeVector<std::uint8_t>(map.size());
-  for (std::size_t i = 0; i < map.size(); ++i) fit[i] = !occupied[i] && d2[i] >= r2;
+  std::vector<std::uint8_t> fit = sitesWithin(map.width(), map.height(), occupied, true, r2);
+  for (std::size_t i = 0; i < map.size(); ++i) fit[i] = !occupied[i] && !fit[i];
   return fit;
 }
 
@@ -243,8 +317,8 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
     // cells a robot in the main region touches, so the main region keeps its clearance.
     std::vector<std::uint8_t> other = largeVector<std::uint8_t>(map.size(), 0);
     rc.paint(w, other, [&](std::int32_t c) { return c != main; });
-    const auto d_main = squaredDistanceToSites(w, h, main_mask, false);
-    const auto d_other = squaredDistanceToSites(w, h, other, false);
+    const auto near_main = sitesWithin(w, h, main_mask, false, r2);
+    const auto near_other = sitesWithin(w, h, other, false, r2);
     // The cells filled outside the pockets are at least the radius from every main cell, so
     // only a pocket cell nearer than that can take clearance from the main region. Without
     // one, the robot fits exactly the main region now (filling makes no cell fit), and the
@@ -252,8 +326,8 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
     bool main_kept = true;
     for (std::size_t i = 0; i < map.size(); ++i) {
       if (map[i] != CellState::Free) continue;
-      if (other[i] || (d_other[i] < r2 && d_main[i] >= r2)) {
-        if (other[i] && d_main[i] < r2) main_kept = false;
+      if (other[i] || (near_other[i] && !near_main[i])) {
+        if (other[i] && near_main[i]) main_kept = false;
         map[i] = CellState::Occupied;
         ++filled;
       }

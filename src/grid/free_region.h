@@ -15,6 +15,13 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
                                                  const std::vector<std::uint8_t>& is_site,
                                                  bool outside_is_site);
 
+/// 1 for each cell with a site centre at a squared distance below 'r2' cells^2 (the outside
+/// of the grid counts as sites when 'outside_is_site'): squaredDistanceToSites(...) < r2,
+/// for a fraction of its cost. index = y * width + x.
+std::vector<std::uint8_t> sitesWithin(int width, int height,
+                                      const std::vector<std::uint8_t>& is_site,
+                                      bool outside_is_site, std::int64_t r2);
+
 /// The smallest squared cell distance at which a robot of 'radius_m' fits on a grid of
 /// 'resolution_m': ceil((radius/resolution)^2), with 1e-6 cells^2 of rounding slack.
 std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m);

@@ -48,6 +48,26 @@ TEST(DistanceTransform, MatchesBruteForceOnRandomGrids) {
   }
 }
 
+TEST(SitesWithin, IsTheDistanceTransformBelowTheThreshold) {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 30);
+    const unsigned density = static_cast<unsigned>(rng() % 12);  // percent of sites, 0 too
+    std::vector<std::uint8_t> site(static_cast<std::size_t>(w) * h);
+    for (auto& c : site) c = rng() % 100 < density;
+    // Thresholds from none to past the grid's size, and every small one.
+    const std::int64_t r2 = trial < 40 ? trial : static_cast<std::int64_t>(rng() % 3000);
+    for (const bool outside : {false, true}) {
+      const auto d = squaredDistanceToSites(w, h, site, outside);
+      const auto near = sitesWithin(w, h, site, outside, r2);
+      ASSERT_EQ(near.size(), d.size());
+      for (std::size_t i = 0; i < d.size(); ++i)
+        ASSERT_EQ(near[i] != 0, d[i] < r2)
+            << "trial " << trial << " cell " << i << " r2 " << r2 << " outside " << outside;
+    }
+  }
+}
+
 TEST(RobotFit, ThresholdIsTheSquaredRadiusInCells) {
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.01), 1225);
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.05), 49);
@@ -173,7 +193,12 @@ void keepMainFreeRegionByRounds(TruthMap& m, double radius) {
   bool have_main = false;
   std::vector<std::size_t> sizes;
   for (;;) {
-    const std::vector<int> label = labelComponents(w, h, robotFitMask(m, radius), true, sizes);
+    // The robot fits where the nearest occupied cell or outside point is at r2 or more.
+    std::vector<std::uint8_t> fit(m.size());
+    for (std::size_t i = 0; i < m.size(); ++i) fit[i] = m[i] != CellState::Free;
+    const auto d2 = squaredDistanceToSites(w, h, fit, true);
+    for (std::size_t i = 0; i < m.size(); ++i) fit[i] = m[i] == CellState::Free && d2[i] >= r2;
+    const std::vector<int> label = labelComponents(w, h, fit, true, sizes);
     if (sizes.empty()) break;
     const int main = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
     std::vector<std::uint8_t> other(m.size(), 0);
