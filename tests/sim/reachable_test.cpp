@@ -125,6 +125,26 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
     EXPECT_EQ(a.reachable, b.reachable);
     EXPECT_EQ(a.observable, b.observable);
   }
+  // At 1 cm the clearances are large (the robot is 30 cells): the clearance's quick accept of
+  // a line of sight decides most cells, and must decide them as the line test does.
+  for (int trial = 0; trial < 3; ++trial) {
+    TruthMap f(GridGeometry{0.01, 0, 0, 320, 240}, CellState::Free);
+    for (int k = 0; k < 14; ++k) {
+      const int x = static_cast<int>(rng() % 300), y = static_cast<int>(rng() % 220);
+      exsim_test::occupyBox(f, x, y, x + static_cast<int>(rng() % 30),
+                            y + static_cast<int>(rng() % 30));
+    }
+    const auto fw = World::prepare("f", "test", f);
+    const auto starts = startCandidates(*fw, 0.3);
+    ASSERT_FALSE(starts.empty());
+    const Cell s = f.geometry().cellAt(starts[starts.size() / 3]);
+    const double range = trial == 0 ? 1.0 : 30.0;
+    const auto a = computeReachableObservable(f, s, 0.3, range, &fw->clearance2);
+    const auto b = computeReachableObservable(f, s, 0.3, range);
+    EXPECT_EQ(a.reachable, b.reachable) << trial;
+    EXPECT_EQ(a.observable, b.observable) << trial;
+    EXPECT_GT(a.observable_cells, a.reachable_cells) << trial;
+  }
 }
 
 TEST(Reachable, StartOffCSpaceGrowsFromTheNearestCSpaceCell) {
