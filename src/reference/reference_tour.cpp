@@ -98,11 +98,34 @@ class RDistance {
   }
   // Distances from 'source' to every cell; with 'stop' != kNone it ends once that is settled.
   void run(std::uint32_t source, std::uint32_t stop = kNone) {
+    if (stop == kNone) {
+      runUntilSettled(source, {});
+    } else {
+      runUntilSettled(source, {stop});
+    }
+  }
+  // Distances from 'source', final for every cell of 'targets' (and every cell nearer): it
+  // ends once all of them are settled (empty: every cell). A settled cell's distance is the
+  // one the whole search gives it.
+  void runUntilSettled(std::uint32_t source, const std::vector<std::uint32_t>& targets) {
     for (const std::uint32_t i : touched_) {
       dist_[i] = kInf;
       parent_[i] = 255;
     }
     touched_.clear();
+    if (wanted_.size() != dist_.size()) wanted_.assign(dist_.size(), 0);
+    std::size_t left = 0;
+    for (const std::uint32_t t : targets) {
+      if (!wanted_[t]) ++left;
+      wanted_[t] = 1;
+    }
+    struct Unmark {  // the marks go whichever way the search ends
+      std::vector<std::uint8_t>& wanted;
+      const std::vector<std::uint32_t>& targets;
+      ~Unmark() {
+        for (const std::uint32_t t : targets) wanted[t] = 0;
+      }
+    } unmark{wanted_, targets};
     std::vector<std::vector<std::uint32_t>> buckets(kDiagonal + 1);
     dist_[source] = 0;
     touched_.push_back(source);
@@ -116,7 +139,7 @@ class RDistance {
         const std::uint32_t c = bucket[k];
         --pending;
         if (dist_[c] != d) continue;  // a stale entry
-        if (c == stop) return;
+        if (wanted_[c] && --left == 0) return;
         const int cx = static_cast<int>(c % static_cast<std::uint32_t>(g_.width));
         const int cy = static_cast<int>(c / static_cast<std::uint32_t>(g_.width));
         for (int n = 0; n < 8; ++n) {
@@ -170,6 +193,7 @@ class RDistance {
   std::vector<std::uint64_t> dist_;
   std::vector<std::uint8_t> parent_;
   std::vector<std::uint32_t> touched_;
+  std::vector<std::uint8_t> wanted_;  // the cells runUntilSettled waits for
 };
 
 // Lazy greedy set cover: repeatedly the candidate covering most uncovered targets (ties: the
@@ -717,14 +741,17 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
   RDistance dist(g, ro->reachable);
   std::vector<std::vector<double>> du(nodes_union.size(),
                                       std::vector<double>(nodes_union.size(), 0.0));
+  // The steps are symmetric, so the distances are, exactly: from each node only those to
+  // the nodes after it, each search ending once they are settled.
+  std::vector<std::uint32_t> later;
   for (std::size_t a = 0; a < nodes_union.size(); ++a) {
-    dist.run(cand[nodes_union[a]]);
-    for (std::size_t b = 0; b < nodes_union.size(); ++b)
-      du[a][b] = dist.metres(cand[nodes_union[b]]);
+    later.clear();
+    for (std::size_t b = a + 1; b < nodes_union.size(); ++b) later.push_back(cand[nodes_union[b]]);
+    if (later.empty()) break;
+    dist.runUntilSettled(cand[nodes_union[a]], later);
+    for (std::size_t b = a + 1; b < nodes_union.size(); ++b)
+      du[a][b] = du[b][a] = dist.metres(cand[nodes_union[b]]);
   }
-  for (std::size_t a = 0; a < du.size(); ++a)  // symmetric (the steps are), exactly
-    for (std::size_t b = a + 1; b < du.size(); ++b)
-      du[a][b] = du[b][a] = std::min(du[a][b], du[b][a]);
   lap("distances");
   auto tourOf = [&](const std::vector<std::size_t>& cover, std::vector<std::size_t>& ids) {
     // cover[0] is the start (index 0 of the candidates).
