@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "grid/error.h"
 #include "grid/large_vector.h"
@@ -196,16 +197,81 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
   return result;
 }
 
-std::vector<std::uint8_t> sitesWithin(int width, int height,
-                                      const std::vector<std::uint8_t>& is_site,
-                                      bool outside_is_site, std::int64_t r2) {
-  if (width < 0 || height < 0 ||
-      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("sitesWithin: mask size does not match the grid");
+namespace {
+
+// sitesWithin for sites 'is_site(i)', with the capped vertical distances stored as T (one
+// byte a cell for the usual radii: the array is the pass's memory traffic).
+template <typename T, typename IsSite>
+std::vector<std::uint8_t> sitesWithinAs(int width, int height, IsSite is_site, bool outside_is_site,
+                                        std::int64_t cap, const std::vector<std::int64_t>& half) {
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  // Pass 1, per column: the vertical distance to the nearest site, capped (rows in order).
+  const auto capped = static_cast<std::int64_t>(cap);
+  std::vector<T> g = largeVector<T>(n, static_cast<T>(capped));
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      std::int64_t d;
+      if (is_site(i))
+        d = 0;
+      else if (y > 0)
+        d = static_cast<std::int64_t>(g[i - width]) + 1;
+      else
+        d = outside_is_site ? 1 : capped;
+      g[i] = static_cast<T>(std::min(d, capped));
+    }
   }
-  const std::size_t n = is_site.size();
-  std::vector<std::uint8_t> near = largeVector<std::uint8_t>(n, 0);
-  if (n == 0 || r2 <= 0) return near;
+  for (int y = height - 1; y >= 0; --y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = row + x;
+      const std::int64_t below = y + 1 < height ? static_cast<std::int64_t>(g[i + width]) + 1
+                                                : (outside_is_site ? 1 : capped);
+      g[i] = static_cast<T>(std::min({static_cast<std::int64_t>(g[i]), below, capped}));
+    }
+  }
+  // Pass 2, per row: cell x is near if some column x' blocks it, x' - half <= x <= x' + half:
+  // the largest right end of the columns up to x, and the smallest left end from x on. The
+  // outside columns -1 and width are sites at distance 0 when asked. The result reuses the
+  // distances' rows when T is a byte (each row is read before it is written).
+  std::vector<std::uint8_t> near;
+  if constexpr (!std::is_same_v<T, std::uint8_t>) near = largeVector<std::uint8_t>(n, 0);
+  const std::int64_t h0 = outside_is_site ? half[0] : -1;
+  std::vector<std::int64_t> left_end(static_cast<std::size_t>(width) + 1);
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    const T* gr = g.data() + row;
+    const std::int64_t none = std::numeric_limits<std::int64_t>::max() / 2;
+    std::int64_t lo = h0 >= 0 ? static_cast<std::int64_t>(width) - h0 : none;
+    for (int x = width - 1; x >= 0; --x) {
+      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
+      if (hw >= 0) lo = std::min(lo, static_cast<std::int64_t>(x) - hw);
+      left_end[static_cast<std::size_t>(x)] = lo;
+    }
+    std::uint8_t* out;
+    if constexpr (std::is_same_v<T, std::uint8_t>)
+      out = g.data() + row;
+    else
+      out = near.data() + row;
+    std::int64_t hi = h0 >= 0 ? -1 + h0 : -none;
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
+      if (hw >= 0) hi = std::max(hi, static_cast<std::int64_t>(x) + hw);
+      out[x] = hi >= x || left_end[static_cast<std::size_t>(x)] <= x;
+    }
+  }
+  if constexpr (std::is_same_v<T, std::uint8_t>)
+    return g;
+  else
+    return near;
+}
+
+template <typename IsSite>
+std::vector<std::uint8_t> sitesWithinOf(int width, int height, IsSite is_site, bool outside_is_site,
+                                        std::int64_t r2) {
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (n == 0 || r2 <= 0) return largeVector<std::uint8_t>(n, 0);
   // A vertical distance g blocks only while g^2 < r2; 'cap' stands for every larger one (and
   // for no site in the column), and no distance within the grid exceeds height + 1.
   std::int64_t cap = 0;
@@ -220,55 +286,24 @@ std::vector<std::uint8_t> sitesWithin(int width, int height,
     while ((t + 1) * (t + 1) + g * g < r2) ++t;
     half[static_cast<std::size_t>(g)] = t;
   }
-  // Pass 1, per column: the vertical distance to the nearest site, capped (rows in order).
-  const auto capped = static_cast<std::int32_t>(cap);
-  std::vector<std::int32_t> g = largeVector<std::int32_t>(n, capped);
-  for (int y = 0; y < height; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = row + x;
-      std::int32_t d;
-      if (is_site[i])
-        d = 0;
-      else if (y > 0)
-        d = g[i - width] + 1;
-      else
-        d = outside_is_site ? 1 : capped;
-      g[i] = std::min(d, capped);
-    }
+  if (cap <= 0xFF)
+    return sitesWithinAs<std::uint8_t>(width, height, is_site, outside_is_site, cap, half);
+  if (cap <= 0xFFFF)
+    return sitesWithinAs<std::uint16_t>(width, height, is_site, outside_is_site, cap, half);
+  return sitesWithinAs<std::uint32_t>(width, height, is_site, outside_is_site, cap, half);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> sitesWithin(int width, int height,
+                                      const std::vector<std::uint8_t>& is_site,
+                                      bool outside_is_site, std::int64_t r2) {
+  if (width < 0 || height < 0 ||
+      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("sitesWithin: mask size does not match the grid");
   }
-  for (int y = height - 1; y >= 0; --y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = row + x;
-      const std::int32_t below = y + 1 < height ? g[i + width] + 1 : (outside_is_site ? 1 : capped);
-      g[i] = std::min({g[i], below, capped});
-    }
-  }
-  // Pass 2, per row: cell x is near if some column x' blocks it, x' - half <= x <= x' + half:
-  // the largest right end of the columns up to x, and the smallest left end from x on. The
-  // outside columns -1 and width are sites at distance 0 when asked.
-  const std::int64_t h0 = outside_is_site ? half[0] : -1;
-  std::vector<std::int64_t> left_end(static_cast<std::size_t>(width) + 1);
-  for (int y = 0; y < height; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    const std::int32_t* gr = g.data() + row;
-    std::uint8_t* out = near.data() + row;
-    const std::int64_t none = std::numeric_limits<std::int64_t>::max() / 2;
-    std::int64_t lo = h0 >= 0 ? static_cast<std::int64_t>(width) - h0 : none;
-    for (int x = width - 1; x >= 0; --x) {
-      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
-      if (hw >= 0) lo = std::min(lo, static_cast<std::int64_t>(x) - hw);
-      left_end[static_cast<std::size_t>(x)] = lo;
-    }
-    std::int64_t hi = h0 >= 0 ? -1 + h0 : -none;
-    for (int x = 0; x < width; ++x) {
-      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
-      if (hw >= 0) hi = std::max(hi, static_cast<std::int64_t>(x) + hw);
-      out[x] = hi >= x || left_end[static_cast<std::size_t>(x)] <= x;
-    }
-  }
-  return near;
+  return sitesWithinOf(
+      width, height, [&](std::size_t i) { return is_site[i] != 0; }, outside_is_site, r2);
 }
 
 std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
@@ -282,10 +317,11 @@ std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
 
 std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   const std::int64_t r2 = robotFitThresholdCells2(radius_m, map.geometry().resolution);
-  std::vector<std::uint8_t> occupied = largeVector<std::uint8_t>(map.size());
-  for (std::size_t i = 0; i < map.size(); ++i) occupied[i] = map[i] != CellState::Free;
-  std::vector<std::uint8_t> fit = sitesWithin(map.width(), map.height(), occupied, true, r2);
-  for (std::size_t i = 0; i < map.size(); ++i) fit[i] = !occupied[i] && !fit[i];
+  // The sites are the cells that are not free: no array of them is needed.
+  std::vector<std::uint8_t> fit = sitesWithinOf(
+      map.width(), map.height(), [&](std::size_t i) { return map[i] != CellState::Free; }, true,
+      r2);
+  for (std::size_t i = 0; i < map.size(); ++i) fit[i] = map[i] == CellState::Free && !fit[i];
   return fit;
 }
 

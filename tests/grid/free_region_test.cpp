@@ -68,6 +68,26 @@ TEST(SitesWithin, IsTheDistanceTransformBelowTheThreshold) {
   }
 }
 
+// Radii past 255 cells store the vertical distances in 16 or 32 bits: tall grids.
+TEST(SitesWithin, IsTheDistanceTransformBelowTheThresholdForLargeRadii) {
+  std::mt19937_64 rng(29);
+  struct Case {
+    int w, h;
+    std::int64_t r2;
+  };
+  for (const Case c : {Case{3, 400, 70000}, Case{5, 300, 300 * 300}, Case{2, 70000, 5000000000},
+                       Case{1, 66000, 66000LL * 66000}}) {
+    std::vector<std::uint8_t> site(static_cast<std::size_t>(c.w) * c.h, 0);
+    for (int k = 0; k < 3; ++k) site[rng() % site.size()] = 1;
+    for (const bool outside : {false, true}) {
+      const auto d = squaredDistanceToSites(c.w, c.h, site, outside);
+      const auto near = sitesWithin(c.w, c.h, site, outside, c.r2);
+      for (std::size_t i = 0; i < d.size(); ++i)
+        ASSERT_EQ(near[i] != 0, d[i] < c.r2) << c.h << " cell " << i << " outside " << outside;
+    }
+  }
+}
+
 TEST(RobotFit, ThresholdIsTheSquaredRadiusInCells) {
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.01), 1225);
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.05), 49);
