@@ -325,6 +325,25 @@ std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   return fit;
 }
 
+std::vector<CellRun> largestComponentRuns(int width, int height,
+                                          const std::vector<std::uint8_t>& mask, bool eight) {
+  if (width < 0 || height < 0 ||
+      mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("largestComponentRuns: mask size does not match the grid");
+  }
+  const RunComponents rc = labelRuns(width, height, mask, eight);
+  std::vector<CellRun> out;
+  if (rc.sizes.empty()) return out;
+  // Components are numbered by their first run: the first largest has the smallest number.
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < rc.sizes.size(); ++c)
+    if (rc.sizes[c] > rc.sizes[best]) best = c;
+  for (std::size_t r = 0; r < rc.runs.size(); ++r)
+    if (static_cast<std::size_t>(rc.component[r]) == best)
+      out.push_back({rc.runs[r].y, rc.runs[r].x0, rc.runs[r].x1});
+  return out;
+}
+
 int countRobotRegions(const TruthMap& map, double radius_m) {
   return static_cast<int>(
       labelRuns(map.width(), map.height(), robotFitMask(map, radius_m), true).sizes.size());

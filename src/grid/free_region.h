@@ -30,6 +30,17 @@ std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m);
 /// no point outside the grid closer than the radius to the cell centre (distance >= radius).
 std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m);
 
+/// A horizontal run of cells [x0, x1) of row y.
+struct CellRun {
+  int y, x0, x1;
+};
+
+/// The runs of the largest 8-connected ('eight') or 4-connected component of the cells where
+/// 'mask' is nonzero, the first such by its first cell in row-major order (none if the mask
+/// is empty). Union-find over runs: much faster than a flood fill on large maps.
+std::vector<CellRun> largestComponentRuns(int width, int height,
+                                          const std::vector<std::uint8_t>& mask, bool eight);
+
 /// Number of 8-connected components of robotFitMask(map, radius_m).
 int countRobotRegions(const TruthMap& map, double radius_m);
 

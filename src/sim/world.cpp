@@ -8,6 +8,7 @@
 
 #include "grid/error.h"
 #include "grid/flood_fill.h"
+#include "grid/free_region.h"
 #include "grid/large_vector.h"
 
 namespace exsim {
@@ -283,29 +284,17 @@ CellSet startCandidates(const World& world, double radius_m) {
     return exact.empty() ? world.clearance2[i] >= need
                          : world.clearanceFromSquared(exact[i]) > radius_m;
   };
-  // The 8-connected regions of the cells that pass, by flood fill. The first pass only
-  // measures them (a bit per cell marks the cells met) and keeps the first largest, by its
-  // first cell; the second fills that one again into the result.
-  std::vector<std::uint32_t> stack;
-  auto flood = [&](std::size_t seed, CellSet& mark) {
-    return floodFillSpans(
-        g.width, g.height, seed, true, [&](std::size_t j) { return !mark.contains(j) && ok(j); },
-        [&](std::size_t j) { mark.insert(j); }, stack);
-  };
-  std::size_t best_size = 0, best_seed = 0;
-  {
-    CellSet seen(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!ok(i) || seen.contains(i)) continue;
-      const std::size_t count = flood(i, seen);
-      if (count > best_size) {
-        best_size = count;
-        best_seed = i;
-      }
-    }
-  }
+  // The largest 8-connected region of the cells that pass (the first largest by its first
+  // cell), by union-find over runs of them.
+  std::vector<std::uint8_t> pass = largeVector<std::uint8_t>(n, 0);
+  for (std::size_t i = 0; i < n; ++i) pass[i] = ok(i) ? 1 : 0;
+  const std::vector<CellRun> runs = largestComponentRuns(g.width, g.height, pass, true);
+  pass = {};
   CellSet out(n);
-  if (best_size > 0) flood(best_seed, out);
+  for (const CellRun& r : runs) {
+    const std::size_t row = static_cast<std::size_t>(r.y) * static_cast<std::size_t>(g.width);
+    for (int x = r.x0; x < r.x1; ++x) out.insert(row + static_cast<std::size_t>(x));
+  }
   out.finish();
   return out;
 }

@@ -88,6 +88,49 @@ TEST(SitesWithin, IsTheDistanceTransformBelowTheThresholdForLargeRadii) {
   }
 }
 
+TEST(LargestComponentRuns, TheFirstLargestComponentByConnectivity) {
+  // Rows from y = 0 up. Two 3-cell blobs that touch only diagonally, and a 4-cell bar.
+  const std::vector<std::string> rows = {
+      "##..#",  // y = 0: cells (2,0), (3,0)
+      "#.###",  // y = 1: (1,1): diagonal to (2,0)
+      "#.###",  // y = 2: (1,2)
+      "#####",  //
+      ".#..#",  // y = 4: (0,4), and (2,4), (3,4)
+      "....#",  // y = 5
+  };
+  std::vector<std::uint8_t> mask;
+  const int w = 5, h = static_cast<int>(rows.size());
+  for (const auto& r : rows)
+    for (const char c : r) mask.push_back(c == '.');
+  auto cells = [&](const std::vector<CellRun>& runs) {
+    std::vector<std::size_t> out;
+    for (const CellRun& r : runs)
+      for (int x = r.x0; x < r.x1; ++x) out.push_back(static_cast<std::size_t>(r.y) * w + x);
+    return out;
+  };
+  const auto eight = cells(largestComponentRuns(w, h, mask, true));
+  const auto four = cells(largestComponentRuns(w, h, mask, false));
+  // Top: (0,4),(2,4),(3,4),(0..3,5) = 7 cells, one component either way. Bottom: 4 cells
+  // 8-connected, 2 + 2 four-connected.
+  EXPECT_EQ(eight.size(), 7u);
+  EXPECT_EQ(four.size(), 7u);
+  EXPECT_EQ(eight.front(), std::size_t{4 * w + 0});
+  // Ties go to the component met first in row order.
+  const std::vector<std::uint8_t> two = {1, 0, 1, 0, 0, 0, 1, 0, 1};  // 3 x 3: four corners
+  const auto tie = largestComponentRuns(3, 3, two, false);
+  ASSERT_EQ(tie.size(), 1u);
+  EXPECT_EQ(tie[0].y, 0);
+  EXPECT_EQ(tie[0].x0, 0);
+  EXPECT_TRUE(largestComponentRuns(3, 3, std::vector<std::uint8_t>(9, 0), true).empty());
+  // Bottom blob alone: 4 cells 8-connected, but only 2 four-connected.
+  std::vector<std::uint8_t> bottom(mask.size(), 0);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < w; ++x)
+      bottom[static_cast<std::size_t>(y) * w + x] = mask[static_cast<std::size_t>(y) * w + x];
+  EXPECT_EQ(cells(largestComponentRuns(w, h, bottom, true)).size(), 4u);
+  EXPECT_EQ(cells(largestComponentRuns(w, h, bottom, false)).size(), 2u);
+}
+
 TEST(RobotFit, ThresholdIsTheSquaredRadiusInCells) {
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.01), 1225);
   EXPECT_EQ(robotFitThresholdCells2(0.35, 0.05), 49);
