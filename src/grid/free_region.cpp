@@ -344,6 +344,26 @@ std::vector<CellRun> largestComponentRuns(int width, int height,
   return out;
 }
 
+std::vector<CellRun> componentRunsHolding(int width, int height,
+                                          const std::vector<std::uint8_t>& mask, bool eight,
+                                          std::size_t cell) {
+  if (width < 0 || height < 0 ||
+      mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("componentRunsHolding: mask size does not match the grid");
+  }
+  std::vector<CellRun> out;
+  if (cell >= mask.size() || !mask[cell]) return out;
+  const RunComponents rc = labelRuns(width, height, mask, eight);
+  const int cy = static_cast<int>(cell / static_cast<std::size_t>(width));
+  const int cx = static_cast<int>(cell % static_cast<std::size_t>(width));
+  std::int32_t id = -1;
+  for (std::size_t r = 0; r < rc.runs.size() && id < 0; ++r)
+    if (rc.runs[r].y == cy && rc.runs[r].x0 <= cx && cx < rc.runs[r].x1) id = rc.component[r];
+  for (std::size_t r = 0; r < rc.runs.size(); ++r)
+    if (rc.component[r] == id) out.push_back({rc.runs[r].y, rc.runs[r].x0, rc.runs[r].x1});
+  return out;
+}
+
 int countRobotRegions(const TruthMap& map, double radius_m) {
   return static_cast<int>(
       labelRuns(map.width(), map.height(), robotFitMask(map, radius_m), true).sizes.size());

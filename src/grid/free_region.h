@@ -41,6 +41,12 @@ struct CellRun {
 std::vector<CellRun> largestComponentRuns(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight);
 
+/// The runs of the 8-connected ('eight') or 4-connected component of the cells where 'mask'
+/// is nonzero that holds 'cell' (none if mask[cell] is zero), in row-major order.
+std::vector<CellRun> componentRunsHolding(int width, int height,
+                                          const std::vector<std::uint8_t>& mask, bool eight,
+                                          std::size_t cell);
+
 /// Number of 8-connected components of robotFitMask(map, radius_m).
 int countRobotRegions(const TruthMap& map, double radius_m);
 

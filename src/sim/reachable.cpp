@@ -7,7 +7,7 @@
 #include <numeric>
 #include <utility>
 
-#include "grid/flood_fill.h"
+#include "grid/free_region.h"
 #include "grid/large_vector.h"
 #include "sensor/beam_walk.h"
 #include "sim/world.h"
@@ -132,10 +132,10 @@ std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double 
   }
   // 8-connected without corner cutting (as the planner's search) is 4-connected: a diagonal
   // step is allowed only when both cells beside it are in, and those two 4-steps make it.
-  std::vector<std::uint32_t> stack;
-  floodFillSpans(
-      w, h, g.index(start), false, [&](std::size_t j) { return ok[j] && !out[j]; },
-      [&](std::size_t j) { out[j] = 1; }, stack);
+  for (const CellRun& r : componentRunsHolding(w, h, ok, false, g.index(start))) {
+    std::uint8_t* row = out.data() + static_cast<std::size_t>(r.y) * static_cast<std::size_t>(w);
+    std::fill(row + r.x0, row + r.x1, std::uint8_t{1});
+  }
   return out;
 }
 

@@ -7,7 +7,6 @@
 #include <random>
 
 #include "grid/error.h"
-#include "grid/flood_fill.h"
 #include "grid/free_region.h"
 #include "grid/large_vector.h"
 
@@ -144,11 +143,14 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
   auto c = std::make_shared<FreeComponent>();
   c->mask = BitMask(truth.size());
   // 4-connected: a diagonal between two wall cells is not a way through.
-  std::vector<std::uint32_t> stack;
-  const std::size_t count = floodFillSpans(
-      g.width, g.height, ci, false,
-      [&](std::size_t j) { return truth[j] == CellState::Free && !c->mask[j]; },
-      [&](std::size_t j) { c->mask.set(j); }, stack);
+  std::vector<std::uint8_t> free = largeVector<std::uint8_t>(truth.size(), 0);
+  for (std::size_t i = 0; i < truth.size(); ++i) free[i] = truth[i] == CellState::Free ? 1 : 0;
+  std::size_t count = 0;
+  for (const CellRun& r : componentRunsHolding(g.width, g.height, free, false, ci)) {
+    const std::size_t row = static_cast<std::size_t>(r.y) * static_cast<std::size_t>(g.width);
+    for (int x = r.x0; x < r.x1; ++x) c->mask.set(row + static_cast<std::size_t>(x));
+    count += static_cast<std::size_t>(r.x1 - r.x0);
+  }
   c->size = count;
   components_.push_back(c);
   return c;
