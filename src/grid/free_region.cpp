@@ -325,14 +325,14 @@ std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   return fit;
 }
 
-std::vector<CellRun> largestComponentRuns(int width, int height,
+std::vector<MaskRun> largestComponentRuns(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight) {
   if (width < 0 || height < 0 ||
       mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("largestComponentRuns: mask size does not match the grid");
   }
   const RunComponents rc = labelRuns(width, height, mask, eight);
-  std::vector<CellRun> out;
+  std::vector<MaskRun> out;
   if (rc.sizes.empty()) return out;
   // Components are numbered by their first run: the first largest has the smallest number.
   std::size_t best = 0;
@@ -344,14 +344,14 @@ std::vector<CellRun> largestComponentRuns(int width, int height,
   return out;
 }
 
-std::vector<CellRun> componentRunsHolding(int width, int height,
+std::vector<MaskRun> componentRunsHolding(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight,
                                           std::size_t cell) {
   if (width < 0 || height < 0 ||
       mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("componentRunsHolding: mask size does not match the grid");
   }
-  std::vector<CellRun> out;
+  std::vector<MaskRun> out;
   if (cell >= mask.size() || !mask[cell]) return out;
   const RunComponents rc = labelRuns(width, height, mask, eight);
   const int cy = static_cast<int>(cell / static_cast<std::size_t>(width));

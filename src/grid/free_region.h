@@ -31,19 +31,19 @@ std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m);
 std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m);
 
 /// A horizontal run of cells [x0, x1) of row y.
-struct CellRun {
+struct MaskRun {
   int y, x0, x1;
 };
 
 /// The runs of the largest 8-connected ('eight') or 4-connected component of the cells where
 /// 'mask' is nonzero, the first such by its first cell in row-major order (none if the mask
 /// is empty). Union-find over runs: much faster than a flood fill on large maps.
-std::vector<CellRun> largestComponentRuns(int width, int height,
+std::vector<MaskRun> largestComponentRuns(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight);
 
 /// The runs of the 8-connected ('eight') or 4-connected component of the cells where 'mask'
 /// is nonzero that holds 'cell' (none if mask[cell] is zero), in row-major order.
-std::vector<CellRun> componentRunsHolding(int width, int height,
+std::vector<MaskRun> componentRunsHolding(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight,
                                           std::size_t cell);
 

@@ -132,7 +132,7 @@ std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double 
   }
   // 8-connected without corner cutting (as the planner's search) is 4-connected: a diagonal
   // step is allowed only when both cells beside it are in, and those two 4-steps make it.
-  for (const CellRun& r : componentRunsHolding(w, h, ok, false, g.index(start))) {
+  for (const MaskRun& r : componentRunsHolding(w, h, ok, false, g.index(start))) {
     std::uint8_t* row = out.data() + static_cast<std::size_t>(r.y) * static_cast<std::size_t>(w);
     std::fill(row + r.x0, row + r.x1, std::uint8_t{1});
   }

@@ -146,7 +146,7 @@ std::shared_ptr<const FreeComponent> World::cachedComponent(Cell cell) const {
   std::vector<std::uint8_t> free = largeVector<std::uint8_t>(truth.size(), 0);
   for (std::size_t i = 0; i < truth.size(); ++i) free[i] = truth[i] == CellState::Free ? 1 : 0;
   std::size_t count = 0;
-  for (const CellRun& r : componentRunsHolding(g.width, g.height, free, false, ci)) {
+  for (const MaskRun& r : componentRunsHolding(g.width, g.height, free, false, ci)) {
     const std::size_t row = static_cast<std::size_t>(r.y) * static_cast<std::size_t>(g.width);
     for (int x = r.x0; x < r.x1; ++x) c->mask.set(row + static_cast<std::size_t>(x));
     count += static_cast<std::size_t>(r.x1 - r.x0);
@@ -290,10 +290,10 @@ CellSet startCandidates(const World& world, double radius_m) {
   // cell), by union-find over runs of them.
   std::vector<std::uint8_t> pass = largeVector<std::uint8_t>(n, 0);
   for (std::size_t i = 0; i < n; ++i) pass[i] = ok(i) ? 1 : 0;
-  const std::vector<CellRun> runs = largestComponentRuns(g.width, g.height, pass, true);
+  const std::vector<MaskRun> runs = largestComponentRuns(g.width, g.height, pass, true);
   pass = {};
   CellSet out(n);
-  for (const CellRun& r : runs) {
+  for (const MaskRun& r : runs) {
     const std::size_t row = static_cast<std::size_t>(r.y) * static_cast<std::size_t>(g.width);
     for (int x = r.x0; x < r.x1; ++x) out.insert(row + static_cast<std::size_t>(x));
   }

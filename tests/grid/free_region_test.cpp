@@ -102,9 +102,9 @@ TEST(LargestComponentRuns, TheFirstLargestComponentByConnectivity) {
   const int w = 5, h = static_cast<int>(rows.size());
   for (const auto& r : rows)
     for (const char c : r) mask.push_back(c == '.');
-  auto cells = [&](const std::vector<CellRun>& runs) {
+  auto cells = [&](const std::vector<MaskRun>& runs) {
     std::vector<std::size_t> out;
-    for (const CellRun& r : runs)
+    for (const MaskRun& r : runs)
       for (int x = r.x0; x < r.x1; ++x) out.push_back(static_cast<std::size_t>(r.y) * w + x);
     return out;
   };
