@@ -8,8 +8,8 @@ namespace exsim {
 
 void adviseHugePages(void* data, std::size_t bytes) {
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  // Below two huge pages the aligned part is at most one page: not worth a system call.
-  if (data == nullptr || bytes < 2 * kHuge) return;
+  // Below a huge page no aligned one fits inside.
+  if (data == nullptr || bytes < kHuge) return;
   const auto begin = reinterpret_cast<std::uintptr_t>(data);
   const std::uintptr_t lo = (begin + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t hi = (begin + bytes) & ~(kHuge - 1);
