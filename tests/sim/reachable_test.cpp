@@ -130,7 +130,8 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   for (int trial = 0; trial < 3; ++trial) {
     TruthMap f(GridGeometry{0.01, 0, 0, 320, 240}, CellState::Free);
     for (int k = 0; k < 14; ++k) {
-      const int x = static_cast<int>(rng() % 300), y = static_cast<int>(rng() % 220);
+      // Boxes inside the grid: occupyBox does not clip.
+      const int x = static_cast<int>(rng() % 290), y = static_cast<int>(rng() % 210);
       exsim_test::occupyBox(f, x, y, x + static_cast<int>(rng() % 30),
                             y + static_cast<int>(rng() % 30));
     }
