@@ -1,5 +1,5 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(bench_sources)
-  add_executable(exsim_bench ${bench_sources})
-  target_link_libraries(exsim_bench PRIVATE exsim::core benchmark::benchmark benchmark::benchmark_main exsim_warnings)
+  add_executable(exsim_bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench_main.cpp)
+  target_link_libraries(exsim_bench PRIVATE exsim::core benchmark::benchmark exsim_warnings)
 endif()

@@ -1,5 +1,3 @@
-#include <malloc.h>
-
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -8,16 +6,12 @@
 
 #include "cli/commands.h"
 #include "grid/error.h"
+#include "grid/large_vector.h"
 
 int main(int argc, char** argv) {
-  // A world's preparation makes and drops many per-cell arrays of a few MB. glibc would map
-  // each with mmap and unmap it on free (raising its threshold as it goes), so the next one
-  // costs a page fault every 4 KiB again; on virtual machines that was a fifth of the
-  // preparation. Arrays up to 32 MiB (glibc's largest threshold) come from the heap instead,
-  // and freed memory stays there for the next (office-cluttered: preparation 0.29 -> 0.23 s,
-  // peak RSS 66 -> 62 MB). A process policy, so the CLI's, not the library's.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // A world's preparation makes and drops many per-cell arrays of a few MB (office-cluttered:
+  // preparation 0.29 -> 0.23 s, peak RSS 66 -> 62 MB with this).
+  exsim::keepLargeArraysOnHeap();
   CLI::App app{
       "exsim: exploration strategies for a robot with a continuously rotating laser scanner"};
   app.set_version_flag("--version", std::string("exsim ") + EXSIM_VERSION);

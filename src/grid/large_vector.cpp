@@ -1,5 +1,6 @@
 #include "grid/large_vector.h"
 
+#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -16,6 +17,11 @@ void adviseHugePages(void* data, std::size_t bytes) {
   if (hi <= lo) return;
   // A hint only: an error (THP compiled out, an old kernel) leaves ordinary pages.
   (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
+void keepLargeArraysOnHeap() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
 }  // namespace exsim
