@@ -62,11 +62,7 @@ TEST(Reachable, MatchesBruteForceOnClutteredRooms) {
   std::size_t total_brute = 0, total_fast = 0;
   for (int trial = 0; trial < 6; ++trial) {
     TruthMap t = exsim_test::walledRoom(70, 50, 0.05);
-    for (int k = 0; k < 9; ++k) {
-      const int x = 3 + static_cast<int>(rng() % 62), y = 3 + static_cast<int>(rng() % 42);
-      exsim_test::occupyBox(t, x, y, x + static_cast<int>(rng() % 5),
-                            y + static_cast<int>(rng() % 5));
-    }
+    exsim_test::occupyRandomBoxes(t, rng, 9, 5, 3);
     const auto w = World::prepare("t", "test", t);
     const auto starts = startCandidates(*w, 0.45);
     ASSERT_FALSE(starts.empty());
@@ -113,11 +109,7 @@ TEST(Reachable, NarrowDoorLeavesTheFarRoomMostlyUnseen) {
 TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   std::mt19937_64 rng(5);
   TruthMap t(GridGeometry{0.05, 0, 0, 64, 48}, CellState::Free);
-  for (int k = 0; k < 12; ++k) {
-    const int x = static_cast<int>(rng() % 60), y = static_cast<int>(rng() % 44);
-    exsim_test::occupyBox(t, x, y, x + static_cast<int>(rng() % 4),
-                          y + static_cast<int>(rng() % 4));
-  }
+  exsim_test::occupyRandomBoxes(t, rng, 12, 4);
   const auto w = World::prepare("t", "test", t);
   for (const Cell s : {Cell{32, 24}, Cell{2, 2}, Cell{60, 40}}) {
     const auto a = computeReachableObservable(t, s, 0.3, 30.0, &w->clearance2);
@@ -129,12 +121,7 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   // a line of sight decides most cells, and must decide them as the line test does.
   for (int trial = 0; trial < 3; ++trial) {
     TruthMap f(GridGeometry{0.01, 0, 0, 320, 240}, CellState::Free);
-    for (int k = 0; k < 14; ++k) {
-      // Boxes inside the grid: occupyBox does not clip.
-      const int x = static_cast<int>(rng() % 290), y = static_cast<int>(rng() % 210);
-      exsim_test::occupyBox(f, x, y, x + static_cast<int>(rng() % 30),
-                            y + static_cast<int>(rng() % 30));
-    }
+    exsim_test::occupyRandomBoxes(f, rng, 14, 30);
     const auto fw = World::prepare("f", "test", f);
     const auto starts = startCandidates(*fw, 0.3);
     ASSERT_FALSE(starts.empty());

@@ -28,6 +28,22 @@ inline void occupyBox(exsim::TruthMap& t, int x0, int y0, int x1, int y1) {
     for (int x = x0; x <= x1; ++x) t.at({x, y}) = exsim::CellState::Occupied;
 }
 
+/// Occupies 'count' boxes drawn from 'rng': the lower-left corner uniform in
+/// [margin, size - max_side) along each axis, then the cells each side adds uniform in
+/// [0, max_side), y first; every box stays inside the grid, off its last row and column
+/// (occupyBox does not clip).
+inline void occupyRandomBoxes(exsim::TruthMap& t, std::mt19937_64& rng, int count, int max_side,
+                              int margin = 0) {
+  const auto below = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  for (int k = 0; k < count; ++k) {
+    const int x = margin + below(t.width() - margin - max_side);
+    const int y = margin + below(t.height() - margin - max_side);
+    const int y1 = y + below(max_side);
+    const int x1 = x + below(max_side);
+    occupyBox(t, x, y, x1, y1);
+  }
+}
+
 /// A free grid of 'geometry' with its border cells occupied and 'rects' occupied rectangles:
 /// corners uniform in [corner_lo, corner_hi) cells, sides in [side_lo, side_hi) cells (clipped
 /// to the grid's inside).
