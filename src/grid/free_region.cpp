@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "grid/error.h"
@@ -14,6 +15,13 @@ namespace exsim {
 namespace {
 
 constexpr std::int32_t kNoSite = std::numeric_limits<std::int32_t>::max();
+
+// Throws unless 'cells' is the size of a width x height grid ('what' names the function).
+void checkMaskSize(int width, int height, std::size_t cells, const char* what) {
+  if (width < 0 || height < 0 ||
+      cells != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw std::invalid_argument(std::string(what) + ": mask size does not match the grid");
+}
 
 // Lower envelope of parabolas (x - p)^2 + f[p] over p in [0, n), evaluated at x in [0, n).
 // f < 0 marks "no site". All inputs are integers below 2^26, so the intersections are
@@ -56,12 +64,27 @@ void envelope1d(const std::vector<double>& f, int n, std::vector<int>& v, std::v
 // Components of a mask, found on horizontal runs of cells (union-find over runs that touch
 // in neighbouring rows), which is much faster than a cell-by-cell flood on large maps.
 struct RunComponents {
-  struct Run {
-    int y, x0, x1;  // cells [x0, x1) of row y
-  };
+  using Run = MaskRun;
   std::vector<Run> runs;
   std::vector<std::int32_t> component;  // per run, 0..count-1
   std::vector<std::size_t> sizes;       // cells per component
+
+  // The component with the most cells, the first such: components are numbered by their
+  // first run, so that is the one whose first cell comes first in row-major order. Needs a
+  // component.
+  std::int32_t firstLargest() const {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < sizes.size(); ++c)
+      if (sizes[c] > sizes[best]) best = c;
+    return static_cast<std::int32_t>(best);
+  }
+  // The runs of component 'id', in order.
+  std::vector<MaskRun> runsOf(std::int32_t id) const {
+    std::vector<MaskRun> out;
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (component[r] == id) out.push_back(runs[r]);
+    return out;
+  }
 
   // Writes 'value' into 'out' for every cell of the runs whose component satisfies 'pick'.
   template <typename Pick>
@@ -136,10 +159,7 @@ RunComponents labelRuns(int w, int h, const std::vector<std::uint8_t>& mask, boo
 std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
                                                  const std::vector<std::uint8_t>& is_site,
                                                  bool outside_is_site) {
-  if (width < 0 || height < 0 ||
-      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("squaredDistanceToSites: mask size does not match the grid");
-  }
+  checkMaskSize(width, height, is_site.size(), "squaredDistanceToSites");
   const std::size_t n = is_site.size();
   // One array: the column pass writes its distances into the result, the row pass replaces
   // each row by its envelope (a row's values are copied out first).
@@ -298,10 +318,7 @@ std::vector<std::uint8_t> sitesWithinOf(int width, int height, IsSite is_site, b
 std::vector<std::uint8_t> sitesWithin(int width, int height,
                                       const std::vector<std::uint8_t>& is_site,
                                       bool outside_is_site, std::int64_t r2) {
-  if (width < 0 || height < 0 ||
-      is_site.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("sitesWithin: mask size does not match the grid");
-  }
+  checkMaskSize(width, height, is_site.size(), "sitesWithin");
   return sitesWithinOf(
       width, height, [&](std::size_t i) { return is_site[i] != 0; }, outside_is_site, r2);
 }
@@ -327,41 +344,24 @@ std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
 
 std::vector<MaskRun> largestComponentRuns(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight) {
-  if (width < 0 || height < 0 ||
-      mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("largestComponentRuns: mask size does not match the grid");
-  }
+  checkMaskSize(width, height, mask.size(), "largestComponentRuns");
   const RunComponents rc = labelRuns(width, height, mask, eight);
-  std::vector<MaskRun> out;
-  if (rc.sizes.empty()) return out;
-  // Components are numbered by their first run: the first largest has the smallest number.
-  std::size_t best = 0;
-  for (std::size_t c = 1; c < rc.sizes.size(); ++c)
-    if (rc.sizes[c] > rc.sizes[best]) best = c;
-  for (std::size_t r = 0; r < rc.runs.size(); ++r)
-    if (static_cast<std::size_t>(rc.component[r]) == best)
-      out.push_back({rc.runs[r].y, rc.runs[r].x0, rc.runs[r].x1});
-  return out;
+  if (rc.sizes.empty()) return {};
+  return rc.runsOf(rc.firstLargest());
 }
 
 std::vector<MaskRun> componentRunsHolding(int width, int height,
                                           const std::vector<std::uint8_t>& mask, bool eight,
                                           std::size_t cell) {
-  if (width < 0 || height < 0 ||
-      mask.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("componentRunsHolding: mask size does not match the grid");
-  }
-  std::vector<MaskRun> out;
-  if (cell >= mask.size() || !mask[cell]) return out;
+  checkMaskSize(width, height, mask.size(), "componentRunsHolding");
+  if (cell >= mask.size() || !mask[cell]) return {};
   const RunComponents rc = labelRuns(width, height, mask, eight);
   const int cy = static_cast<int>(cell / static_cast<std::size_t>(width));
   const int cx = static_cast<int>(cell % static_cast<std::size_t>(width));
   std::int32_t id = -1;
   for (std::size_t r = 0; r < rc.runs.size() && id < 0; ++r)
     if (rc.runs[r].y == cy && rc.runs[r].x0 <= cx && cx < rc.runs[r].x1) id = rc.component[r];
-  for (std::size_t r = 0; r < rc.runs.size(); ++r)
-    if (rc.component[r] == id) out.push_back({rc.runs[r].y, rc.runs[r].x0, rc.runs[r].x1});
-  return out;
+  return rc.runsOf(id);
 }
 
 int countRobotRegions(const TruthMap& map, double radius_m) {
@@ -379,11 +379,7 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
   for (;;) {
     const RunComponents rc = labelRuns(w, h, robotFitMask(map, robot_radius_m), true);
     if (rc.sizes.empty()) break;
-    std::int32_t main = 0;
-    for (std::size_t c = 1; c < rc.sizes.size(); ++c) {
-      if (rc.sizes[c] > rc.sizes[static_cast<std::size_t>(main)])
-        main = static_cast<std::int32_t>(c);
-    }
+    const std::int32_t main = rc.firstLargest();
     std::fill(main_mask.begin(), main_mask.end(), std::uint8_t{0});
     rc.paint(w, main_mask, [&](std::int32_t c) { return c == main; });
     have_main = true;
@@ -425,11 +421,7 @@ std::size_t keepMainFreeRegion(TruthMap& map, double robot_radius_m) {
       }
     }
   } else if (!fc.sizes.empty()) {
-    std::size_t best = 0;
-    for (std::size_t c = 1; c < fc.sizes.size(); ++c) {
-      if (fc.sizes[c] > fc.sizes[best]) best = c;
-    }
-    keep[best] = 1;
+    keep[static_cast<std::size_t>(fc.firstLargest())] = 1;
   }
   for (std::size_t r = 0; r < fc.runs.size(); ++r) {
     if (keep[fc.component[r]]) continue;
