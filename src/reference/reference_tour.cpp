@@ -96,14 +96,6 @@ class RDistance {
     dist_.assign(r.size(), kInf);
     parent_.assign(r.size(), 255);
   }
-  // Distances from 'source' to every cell; with 'stop' != kNone it ends once that is settled.
-  void run(std::uint32_t source, std::uint32_t stop = kNone) {
-    if (stop == kNone) {
-      runUntilSettled(source, {});
-    } else {
-      runUntilSettled(source, {stop});
-    }
-  }
   // Distances from 'source', final for every cell of 'targets' (and every cell nearer): it
   // ends once all of them are settled (empty: every cell). A settled cell's distance is the
   // one the whole search gives it.
@@ -800,7 +792,7 @@ ReferenceTour computeReferenceTour(const World& world, const SimConfig& config, 
   for (std::size_t k2 = 1; k2 < tour.order.size(); ++k2) {
     const std::uint32_t a = cand[cover[tour.order[k2 - 1]]];
     const std::uint32_t b = cand[cover[tour.order[k2]]];
-    dist.run(a, b);
+    dist.runUntilSettled(a, {b});
     for (const std::uint32_t c : dist.pathTo(b)) out.path.push_back(g.cellCenter(g.cellAt(c)));
   }
   const RotatingScanner scanner(config.scanner);
