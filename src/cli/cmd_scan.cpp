@@ -86,7 +86,7 @@ void scan(const ScanArgs& a) {
     j["resolution_m"] = g.resolution;
     j["free_cells"] = km.freeCount();
     j["occupied_cells"] = km.occupiedCount();
-    j["frontier_cells"] = km.frontierCells().size();
+    j["frontier_cells"] = km.frontierCount();
     j["valid_frontier_cells"] = valid_cells;
     j["explored_area_m2"] = static_cast<double>(km.freeCount()) * g.resolution * g.resolution;
     nlohmann::json list = nlohmann::json::array();
@@ -105,7 +105,7 @@ void scan(const ScanArgs& a) {
               << (a.revolutions == 1 ? "" : "s") << ", " << sc.preset << ") from ("
               << fixed3(pose.x) << ", " << fixed3(pose.y) << ", " << fixed3(pose.theta)
               << "): " << km.freeCount() << " free, " << km.occupiedCount() << " occupied, "
-              << km.frontierCells().size() << " frontier cells, " << regions.size()
+              << km.frontierCount() << " frontier cells, " << regions.size()
               << " valid frontier region" << (regions.size() == 1 ? "" : "s") << " (" << valid_cells
               << " cells) -> " << a.out << " (" << img.width() << " x " << img.height() << " px)\n";
     for (const auto& r : regions) {

@@ -8,10 +8,9 @@
 namespace exsim {
 
 std::vector<std::uint32_t> validFrontierCells(const KnowledgeMap& map) {
-  std::vector<std::uint32_t> cells;
-  for (std::uint32_t i : map.frontierCells()) {
-    if (map.isValidFrontier(i)) cells.push_back(i);
-  }
+  // A copy: the rule drops the cells it rejects from the candidate list.
+  std::vector<std::uint32_t> cells = map.candidateFrontierCells();
+  std::erase_if(cells, [&map](std::uint32_t i) { return !map.isValidFrontier(i); });
   std::sort(cells.begin(), cells.end());
   return cells;
 }

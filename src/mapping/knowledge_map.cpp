@@ -40,7 +40,7 @@ KnowledgeMap::KnowledgeMap(const GridGeometry& geometry, const MappingConfig& co
   }
   const std::size_t n = geometry.size();
   states_ = Grid<CellState>(geometry, CellState::Unknown);
-  frontier_pos_.reset(geometry.width, geometry.height);
+  candidate_pos_.reset(geometry.width, geometry.height);
   near_obstacles_.assign((n + 63) / 64, 0);
   passage_.reset(geometry.width, geometry.height);
 
@@ -162,10 +162,14 @@ void KnowledgeMap::addFullNear(int bx, int by, int delta) {
 
 std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   // The rule-failed bit is a cache of isValidFrontier, kept as is.
-  // Frontier membership from the list, not from the passage byte's own bit.
+  // Frontier membership from the states, not from the passage byte's own bit.
   const Cell c = geometry_.cellAt(index);
-  const std::uint32_t* pos = frontier_pos_.find(c.x, c.y);
-  const bool frontier = pos != nullptr && *pos < frontier_.size() && frontier_[*pos] == index;
+  const std::size_t w = static_cast<std::size_t>(geometry_.width);
+  const auto isFree = [&](std::size_t j) { return states_[j] == CellState::Free; };
+  const bool frontier =
+      states_[index] == CellState::Unknown &&
+      ((c.x > 0 && isFree(index - 1)) || (c.x + 1 < geometry_.width && isFree(index + 1)) ||
+       (c.y > 0 && isFree(index - w)) || (c.y + 1 < geometry_.height && isFree(index + w)));
   std::uint8_t p = static_cast<std::uint8_t>((frontier ? PassageMap::kFrontier : 0) |
                                              (passage_[index] & PassageMap::kRuleFailed));
   if (recomputeTraversable(index))
@@ -186,10 +190,11 @@ void KnowledgeMap::addFrontier(std::uint32_t i, int x, int y) {
   const bool rejected = rejectedQuickly(i, x, y);
   passage_[i] = PassageMap::withCrossable(static_cast<std::uint8_t>(
       passage_[i] | PassageMap::kFrontier | (rejected ? PassageMap::kRuleFailed : 0)));
-  frontier_pos_.add(x, y, static_cast<std::uint32_t>(frontier_.size()));
-  frontier_.push_back(i);
+  ++frontier_count_;
   if (!rejected) {
     passage_.addCandidate(x, y);
+    candidate_pos_.add(x, y, static_cast<std::uint32_t>(candidates_.size()));
+    candidates_.push_back(i);
   }
 }
 
@@ -247,6 +252,22 @@ void KnowledgeMap::reject(std::size_t i, int x, int y) const {
   passage_[i] =
       PassageMap::withCrossable(static_cast<std::uint8_t>(passage_[i] | PassageMap::kRuleFailed));
   passage_.removeCandidate(x, y);
+  unlistCandidate(static_cast<std::uint32_t>(i), x, y);
+}
+
+void KnowledgeMap::unlistCandidate(std::uint32_t i, int x, int y) const {
+  // Swap with the last entry: O(1), and the vector stays dense.
+  const std::uint32_t p = candidate_pos_.at(x, y);
+  const std::uint32_t last = candidates_.back();
+  candidates_[p] = last;
+  if (last != i) {
+    // Flat indices and the width fit 32 bits: a 32-bit division is the cheaper one.
+    const std::uint32_t w = static_cast<std::uint32_t>(geometry_.width);
+    const std::uint32_t ly = last / w;
+    candidate_pos_.at(static_cast<int>(last - ly * w), static_cast<int>(ly)) = p;
+  }
+  candidates_.pop_back();
+  candidate_pos_.remove(x, y);
 }
 
 bool KnowledgeMap::rejectedQuickly(std::size_t i, int x, int y) const {
@@ -310,22 +331,12 @@ void KnowledgeMap::rejectQuicklyIn(int x0, int x1, int y0, int y1) {
 void KnowledgeMap::removeFrontier(std::uint32_t i, int x, int y) {
   if (!(passage_[i] & PassageMap::kRuleFailed)) {
     passage_.removeCandidate(x, y);
+    unlistCandidate(i, x, y);
   }
   // The rule-failed bit only means something for frontier cells: both go.
   passage_[i] = PassageMap::withCrossable(
       static_cast<std::uint8_t>(passage_[i] & ~(PassageMap::kRuleFailed | PassageMap::kFrontier)));
-  // Swap with the last entry: O(1), and the vector stays dense.
-  const std::uint32_t p = frontier_pos_.at(x, y);
-  const std::uint32_t last = frontier_.back();
-  frontier_[p] = last;
-  if (last != i) {
-    // Flat indices and the width fit 32 bits: a 32-bit division is the cheaper one.
-    const std::uint32_t w = static_cast<std::uint32_t>(geometry_.width);
-    const std::uint32_t ly = last / w;
-    frontier_pos_.at(static_cast<int>(last - ly * w), static_cast<int>(ly)) = p;
-  }
-  frontier_.pop_back();
-  frontier_pos_.remove(x, y);
+  --frontier_count_;
   if (!square_pass_.empty()) square_pass_.erase(i);
 }
 
@@ -376,7 +387,7 @@ void KnowledgeMap::flushFree() {
       const Pending& q = pending_[k + kAhead];
       const std::size_t j = q.i;
       __builtin_prefetch(pa + j);
-      if (const std::uint32_t* f = frontier_pos_.find(q.x, q.y)) __builtin_prefetch(f);
+      if (const std::uint32_t* f = candidate_pos_.find(q.x, q.y)) __builtin_prefetch(f);
       if (j >= w) {
         __builtin_prefetch(pa + (j - w));
         __builtin_prefetch(st + (j - w));
@@ -388,9 +399,9 @@ void KnowledgeMap::flushFree() {
     }
     if (k + kSlot < n) {
       const Pending& q = pending_[k + kSlot];
-      if (isFrontier(q.i)) {
-        const std::uint32_t p = frontier_pos_.at(q.x, q.y);
-        if (p < frontier_.size()) __builtin_prefetch(&frontier_[p]);
+      if (PassageMap::isCandidate(passage_[q.i])) {
+        const std::uint32_t p = candidate_pos_.at(q.x, q.y);
+        if (p < candidates_.size()) __builtin_prefetch(&candidates_[p]);
       }
     }
     fixFrontierAround(pending_[k].i, pending_[k].x, pending_[k].y);
@@ -706,10 +717,15 @@ bool KnowledgeMap::isValidFrontier(std::size_t index) const {
 bool KnowledgeMap::anyValidFrontier(std::uint32_t* hint) const {
   if (passage_.candidateTotal() == 0) return false;  // valid cells are candidates
   if (hint != nullptr && *hint < passage_.size() && isValidFrontier(*hint)) return true;
-  for (const std::uint32_t i : frontier_) {
-    if (!isValidFrontier(i)) continue;
-    if (hint != nullptr) *hint = i;
-    return true;
+  // A cell the rule rejects leaves the list (the last one takes its place): read the slot
+  // again then.
+  for (std::size_t k = 0; k < candidates_.size();) {
+    const std::uint32_t i = candidates_[k];
+    if (isValidFrontier(i)) {
+      if (hint != nullptr) *hint = i;
+      return true;
+    }
+    if (k < candidates_.size() && candidates_[k] == i) ++k;
   }
   return false;
 }
@@ -785,6 +801,15 @@ Cell KnowledgeMap::nearestTraversable(Cell from, int max_radius_cells) const {
     }
   }
   return best;
+}
+
+std::vector<std::uint32_t> KnowledgeMap::frontierCells() const {
+  std::vector<std::uint32_t> out;
+  out.reserve(frontier_count_);
+  const std::uint8_t* p = passage_.data();
+  for (std::size_t i = 0; i < passage_.size(); ++i)
+    if (p[i] & PassageMap::kFrontier) out.push_back(static_cast<std::uint32_t>(i));
+  return out;
 }
 
 std::vector<std::uint32_t> KnowledgeMap::recomputeFrontiers() const {

@@ -13,11 +13,11 @@
 
 namespace exsim {
 
-/// The position of each frontier cell in KnowledgeMap's frontier list (which cells are
-/// frontier cells is the passage byte's kFrontier bit), in a page per tile of kPageSide x
-/// kPageSide cells that holds frontier cells: a page is taken when a tile gets its first
-/// frontier cell and given back when it loses its last. A position for every cell took 4
-/// bytes a cell; only a part of the tiles hold frontier cells at a time (docs/memory.md).
+/// The position of each candidate frontier cell in KnowledgeMap's candidate list (which cells
+/// are frontier cells is the passage byte's kFrontier bit), in a page per tile of kPageSide x
+/// kPageSide cells that holds candidates: a page is taken when a tile gets its first
+/// candidate and given back when it loses its last. A position for every cell took 4 bytes a
+/// cell; only a part of the tiles hold candidates at a time (docs/memory.md).
 class FrontierPositions {
  public:
   static constexpr int kPageShift = 4;
@@ -139,8 +139,16 @@ class KnowledgeMap {
 
   /// Unknown cell with a 4-neighbour known free cell.
   bool isFrontier(std::size_t index) const { return passage_[index] & PassageMap::kFrontier; }
-  /// Current frontier cells (flat indices), unordered.
-  const std::vector<std::uint32_t>& frontierCells() const { return frontier_; }
+  /// Number of frontier cells.
+  std::size_t frontierCount() const { return frontier_count_; }
+  /// The frontier cells the valid-frontier rule has not rejected yet ("candidates", a
+  /// superset of the valid ones; the rest are mostly slivers between beams), unordered.
+  /// isValidFrontier() drops the cells it rejects from this list: copy it before asking the
+  /// rule about its cells in a loop.
+  const std::vector<std::uint32_t>& candidateFrontierCells() const { return candidates_; }
+  /// All frontier cells, ascending, read off the passage bytes: O(cells), for drawing and
+  /// tests.
+  std::vector<std::uint32_t> frontierCells() const;
   /// Known free and no known occupied cell within robot_radius_m (centre distance).
   bool isTraversable(std::size_t index) const {
     return states_[index] == CellState::Free && !obstacleWithinRadius(index);
@@ -246,9 +254,14 @@ class KnowledgeMap {
                   static_cast<std::size_t>(x >> kTileShift)];
   }
   Grid<CellState> states_;
-  std::vector<std::uint32_t> frontier_;
-  // Where each cell of frontier_ is in it.
-  FrontierPositions frontier_pos_;
+  // Frontier cells, and the candidates among them with where each is in the list. Only
+  // candidates are listed: most new frontier cells are slivers rejected at once, which then
+  // cost a bit and a count instead of a list slot and a position page.
+  std::size_t frontier_count_ = 0;
+  mutable std::vector<std::uint32_t> candidates_;
+  mutable FrontierPositions candidate_pos_;
+  // Takes candidate (x, y) off the list (it left the frontier or the rule rejected it).
+  void unlistCandidate(std::uint32_t i, int x, int y) const;
   // Bit i: a known obstacle within the radius of cell i. Bits, so that stampObstacle finds
   // the few cells of a row not flagged yet 64 at a time, and the flags stay in cache.
   std::vector<std::uint64_t> near_obstacles_;

@@ -115,14 +115,13 @@ RgbImage drawKnowledgeView(const KnowledgeMap& map, const std::vector<FrontierRe
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const CellState s = st.at({x, y});
-      if (s != CellState::Unknown) paint(x, y, s == CellState::Free ? 1 : 2);
+      if (s != CellState::Unknown)
+        paint(x, y, s == CellState::Free ? 1 : 2);
+      else if (map.isFrontier(g.index({x, y})))
+        paint(x, y, 3);
     }
   }
   auto inCrop = [&](Cell c) { return c.x >= x0 && c.x <= x1 && c.y >= y0 && c.y <= y1; };
-  for (std::uint32_t i : map.frontierCells()) {
-    const Cell c = g.cellAt(i);
-    if (inCrop(c)) paint(c.x, c.y, 3);
-  }
   // World point -> pixel coordinates (continuous).
   const double ppc = zoom > 1 ? zoom : 1.0 / shrink;  // pixels per cell
   auto toPx = [&](Vec2 p, double* px, double* py) {

@@ -39,17 +39,15 @@ void composeMapRaster(const Simulation& sim, const DrawLayers& layers,
       if (st == SearchMark::Settled) c = kSettled;
       if (st == SearchMark::Queued) c = kQueued;
     }
-    pixels[i] = c;
-  }
-  if (layers.frontiers || layers.valid_frontiers) {
-    for (const std::uint32_t f : k.frontierCells()) {
-      const bool valid = k.isValidFrontier(f);
+    if ((layers.frontiers || layers.valid_frontiers) && k.isFrontier(i)) {
+      const bool valid = k.isValidFrontier(i);
       if (valid && layers.valid_frontiers) {
-        pixels[f] = kValidFrontier;
+        c = kValidFrontier;
       } else if (layers.frontiers) {
-        pixels[f] = kFrontier;
+        c = kFrontier;
       }
     }
+    pixels[i] = c;
   }
 }
 

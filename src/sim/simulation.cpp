@@ -385,7 +385,7 @@ void Simulation::recordTimeline() {
   s.coverage = coverage();
   s.swept_coverage = sweptCoverage();
   s.coverage_reachable = coverageReachable();
-  s.frontier_cells = knowledge_.frontierCells().size();
+  s.frontier_cells = knowledge_.frontierCount();
   timeline_.push_back(s);
 }
 

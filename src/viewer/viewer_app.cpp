@@ -549,7 +549,9 @@ class ViewerApp {
     const int k = std::max(1, static_cast<int>(1.0 / dots_cell_px_));
     const KnowledgeMap& km = sim_->knowledge();
     std::unordered_set<std::uint64_t> seen;
-    for (const std::uint32_t f : km.frontierCells()) {
+    // A copy: the rule drops the cells it rejects from the candidate list.
+    const std::vector<std::uint32_t> candidates = km.candidateFrontierCells();
+    for (const std::uint32_t f : candidates) {
       if (!km.isValidFrontier(f)) continue;
       const Cell c = g.cellAt(f);
       const std::uint64_t key =

@@ -90,9 +90,17 @@ bool referenceValid(const KnowledgeMap& m, std::size_t i) {
 }
 
 void expectConsistent(const KnowledgeMap& m) {
-  std::vector<std::uint32_t> inc = m.frontierCells();
-  std::sort(inc.begin(), inc.end());
+  const std::vector<std::uint32_t> inc = m.frontierCells();
   ASSERT_EQ(inc, m.recomputeFrontiers());
+  ASSERT_EQ(m.frontierCount(), inc.size());
+  // The candidate list holds exactly the frontier cells the rule has not rejected, once each.
+  std::vector<std::uint32_t> listed = m.candidateFrontierCells();
+  std::sort(listed.begin(), listed.end());
+  std::vector<std::uint32_t> candidates;
+  for (const std::uint32_t i : inc)
+    if (PassageMap::isCandidate(m.passage()[i])) candidates.push_back(i);
+  ASSERT_EQ(listed, candidates);
+  ASSERT_EQ(m.passage().candidateTotal(), candidates.size());
   for (std::size_t i = 0; i < m.states().size(); ++i) {
     ASSERT_EQ(m.isFrontier(i),
               std::binary_search(inc.begin(), inc.end(), static_cast<std::uint32_t>(i)));
@@ -184,7 +192,8 @@ TEST(KnowledgeMapScanBeam, SameAsTraceThenApply) {
       ASSERT_NEAR(r.end.y, trace.end.y, 1e-12);
     }
     EXPECT_EQ(a.states(), b.states());
-    EXPECT_EQ(a.frontierCells(), b.frontierCells());  // same order, too
+    EXPECT_EQ(a.frontierCells(), b.frontierCells());
+    EXPECT_EQ(a.candidateFrontierCells(), b.candidateFrontierCells());  // same order, too
     EXPECT_EQ(a.blockedVersion(), b.blockedVersion());
     EXPECT_GT(a.blockedVersion(), 0u);
     expectConsistent(a);
@@ -262,15 +271,14 @@ TEST(KnowledgeMapFrontier, SingleCellAndBorders) {
   g.height = 4;
   KnowledgeMap m(g, MappingConfig{});
   m.markFree(g.index({0, 0}));
-  std::vector<std::uint32_t> f = m.frontierCells();
-  std::sort(f.begin(), f.end());
-  EXPECT_EQ(f, (std::vector<std::uint32_t>{1, 5}));  // (1,0) and (0,1); nothing outside
+  EXPECT_EQ(m.frontierCells(),
+            (std::vector<std::uint32_t>{1, 5}));  // (1,0) and (0,1); nothing outside
+  EXPECT_EQ(m.frontierCount(), 2u);
   m.markOccupied(1);
   EXPECT_EQ(m.frontierCells(), (std::vector<std::uint32_t>{5}));
   m.markFree(5);
-  f = m.frontierCells();
-  std::sort(f.begin(), f.end());
-  EXPECT_EQ(f, (std::vector<std::uint32_t>{6, 10}));
+  EXPECT_EQ(m.frontierCells(), (std::vector<std::uint32_t>{6, 10}));
+  EXPECT_EQ(m.frontierCount(), 2u);
 }
 
 }  // namespace
