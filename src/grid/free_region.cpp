@@ -323,6 +323,13 @@ std::vector<std::uint8_t> sitesWithin(int width, int height,
       width, height, [&](std::size_t i) { return is_site[i] != 0; }, outside_is_site, r2);
 }
 
+std::vector<std::uint8_t> stateSitesWithin(const TruthMap& map, CellState site, bool all_but,
+                                           bool outside_is_site, std::int64_t r2) {
+  return sitesWithinOf(
+      map.width(), map.height(), [&](std::size_t i) { return (map[i] == site) != all_but; },
+      outside_is_site, r2);
+}
+
 std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
   if (!(radius_m > 0) || !std::isfinite(radius_m) || !(resolution_m > 0) ||
       !std::isfinite(resolution_m)) {

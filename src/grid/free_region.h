@@ -22,6 +22,11 @@ std::vector<std::uint8_t> sitesWithin(int width, int height,
                                       const std::vector<std::uint8_t>& is_site,
                                       bool outside_is_site, std::int64_t r2);
 
+/// sitesWithin with the cells of 'map' in state 'site' as the sites ('all_but': every cell
+/// not in it), without an array of them.
+std::vector<std::uint8_t> stateSitesWithin(const TruthMap& map, CellState site, bool all_but,
+                                           bool outside_is_site, std::int64_t r2);
+
 /// The smallest squared cell distance at which a robot of 'radius_m' fits on a grid of
 /// 'resolution_m': ceil((radius/resolution)^2), with 1e-6 cells^2 of rounding slack.
 std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m);

@@ -47,65 +47,23 @@ bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells) 
 namespace {
 
 // 1 where the knowledge map's rule holds on the truth: free, and no occupied centre within
-// floor(rc^2) cells^2 (the outside of the grid is no obstacle). From 'clearance2' (the
-// world's: squared cells to the nearest occupied centre or the border, the border counting
-// as a site, saturated at World::kClearance2Max) when given and the radius is below
-// saturation, else by a distance transform.
-std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius_m,
-                                     const Grid<std::uint16_t>* clearance2) {
+// floor(rc^2) cells^2 (the outside of the grid is no obstacle): no site nearer than
+// r2 + 1, exactly, by sitesWithin.
+std::vector<std::uint8_t> cspaceMask(const TruthMap& truth, double cspace_radius_m) {
   const GridGeometry& g = truth.geometry();
   const double rc = cspace_radius_m / g.resolution;
   const auto r2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
-  std::vector<std::uint8_t> mask = largeVector<std::uint8_t>(truth.size(), 0);
-  if (!clearance2 || r2 >= World::kClearance2Max) {
-    std::vector<std::uint8_t> occ(truth.size());
-    for (std::size_t i = 0; i < truth.size(); ++i) occ[i] = truth[i] == CellState::Occupied;
-    const std::vector<float> d2 = squaredDistanceTransform(g.width, g.height, occ, false);
-    for (std::size_t i = 0; i < truth.size(); ++i)
-      mask[i] = truth[i] == CellState::Free && d2[i] > static_cast<float>(r2);
-    return mask;
-  }
-  const int rmax = static_cast<int>(std::floor(std::sqrt(static_cast<double>(r2))));
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * g.width + x;
-      if (truth[i] != CellState::Free) continue;
-      // Saturation (at more than r2) changes no outcome below: a saturated d2 is > r2, and
-      // so is every d2 it stands for, whichever branch each takes.
-      const std::int64_t d2 = (*clearance2)[i];
-      const std::int64_t bx = std::min(x + 1, g.width - x), by = std::min(y + 1, g.height - y);
-      const std::int64_t border2 = std::min(bx * bx, by * by);
-      if (d2 < border2) {  // the nearest site is an occupied cell: d2 is the rule's distance
-        mask[i] = d2 > r2;
-      } else if (border2 > r2) {  // no occupied cell nearer than the border, which is far
-        mask[i] = 1;
-      } else {  // near a free border: look at the disc itself
-        bool clear = true;
-        for (int dy = -rmax; dy <= rmax && clear; ++dy) {
-          const int yy = y + dy;
-          if (yy < 0 || yy >= g.height) continue;
-          const int half =
-              static_cast<int>(std::floor(std::sqrt(double(r2 - std::int64_t(dy) * dy))));
-          for (int xx = std::max(0, x - half); xx <= std::min(g.width - 1, x + half); ++xx) {
-            if (truth[static_cast<std::size_t>(yy) * g.width + xx] == CellState::Occupied) {
-              clear = false;
-              break;
-            }
-          }
-        }
-        mask[i] = clear;
-      }
-    }
-  }
-  return mask;
+  std::vector<std::uint8_t> near =
+      stateSitesWithin(truth, CellState::Occupied, false, false, r2 + 1);
+  for (std::size_t i = 0; i < truth.size(); ++i) near[i] = truth[i] == CellState::Free && !near[i];
+  return near;
 }
 
-std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m,
-                                      const Grid<std::uint16_t>* clearance2) {
+std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double cspace_radius_m) {
   const GridGeometry& g = truth.geometry();
   std::vector<std::uint8_t> out = largeVector<std::uint8_t>(truth.size(), 0);
   if (!g.contains(start)) return out;
-  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m, clearance2);
+  std::vector<std::uint8_t> ok = cspaceMask(truth, cspace_radius_m);
   const double rc = cspace_radius_m / g.resolution;
   const int w = g.width, h = g.height;
   auto in = [&](int x, int y) {
@@ -143,7 +101,7 @@ std::vector<std::uint8_t> componentOf(const TruthMap& truth, Cell start, double 
 
 std::vector<std::uint8_t> reachableComponent(const TruthMap& truth, Cell start,
                                              double cspace_radius_m) {
-  return componentOf(truth, start, cspace_radius_m, nullptr);
+  return componentOf(truth, start, cspace_radius_m);
 }
 
 namespace {
@@ -202,14 +160,14 @@ class BitPlane {
 
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<std::uint16_t>* clearance2,
+                                               const Grid<std::uint8_t>* clearance,
                                                bool keep_witness) {
   ReachableObservable r;
   r.cspace_radius_m = cspace_radius_m;
   r.max_range_m = max_range_m;
   const GridGeometry& g = truth.geometry();
   // Bytes while growing (the loops below read them cell by cell), bits in the result.
-  std::vector<std::uint8_t> reach = componentOf(truth, start, cspace_radius_m, clearance2);
+  std::vector<std::uint8_t> reach = componentOf(truth, start, cspace_radius_m);
   std::vector<std::uint8_t> obs;  // R is part of it
   obs.reserve(reach.size());
   adviseHugePages(obs.data(), reach.size());
@@ -238,15 +196,19 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   // line has its centre within half a cell of the segment, so within |to - from| + 1/2 of
   // either end; when no occupied centre is that close to one end (a saturated clearance
   // is a lower bound), the line is clear.
-  auto c2 = [&](std::size_t i) -> std::uint32_t { return clearance2 ? (*clearance2)[i] : 0u; };
+  // The squared clearance of a cell, from below (0 without clearances).
+  auto c2 = [&](std::size_t i) -> std::uint32_t {
+    const std::uint32_t c = clearance ? (*clearance)[i] : 0u;
+    return c * c;
+  };
   auto visible = [&](Cell from, std::uint32_t from_c2, Cell to, std::size_t to_i) {
     const double dx = to.x - from.x, dy = to.y - from.y;
     const double dd = dx * dx + dy * dy;
     if (dd > range * range) return false;
-    if (clearance2) {
+    if (clearance) {
       const double reach = std::sqrt(dd) + 1.0;
       const double reach2 = reach * reach;
-      if (from_c2 > reach2 || (*clearance2)[to_i] > reach2) return true;
+      if (from_c2 > reach2 || c2(to_i) > reach2) return true;
     }
     return lineOfSight(truth, from, to, range);
   };

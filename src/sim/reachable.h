@@ -45,12 +45,12 @@ inline constexpr double kSmallReachableShare = 0.8;
 bool lineOfSight(const TruthMap& truth, Cell from, Cell to, double range_cells);
 
 /// The reachable component of 'start' and what it sees (above). Empty (no cell) when no cell
-/// within twice the radius of the start is in C-space. 'clearance2' (World::clearance2 of
-/// 'truth', optional) saves a distance transform; 'keep_witness' false leaves 'witness'
-/// empty (the rest is the same).
+/// within twice the radius of the start is in C-space. 'clearance' (World::clearance of
+/// 'truth', optional) lets most lines of sight go unwalked; 'keep_witness' false leaves
+/// 'witness' empty (the rest is the same).
 ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start,
                                                double cspace_radius_m, double max_range_m,
-                                               const Grid<std::uint16_t>* clearance2 = nullptr,
+                                               const Grid<std::uint8_t>* clearance = nullptr,
                                                bool keep_witness = true);
 
 /// The same by brute force (every cell of R against every free cell in range): for tests on

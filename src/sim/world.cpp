@@ -123,11 +123,15 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   std::vector<float> d2;
   squaredDistanceTransformInto(
       g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
-  std::vector<std::uint16_t> c2 = largeVector<std::uint16_t>(d2.size());
-  for (std::size_t i = 0; i < d2.size(); ++i)
-    c2[i] = static_cast<std::uint16_t>(std::min(d2[i], static_cast<float>(kClearance2Max)));
+  constexpr float kSaturated = static_cast<float>(kClearanceMax) * kClearanceMax;
+  std::vector<std::uint8_t> c = largeVector<std::uint8_t>(d2.size());
+  for (std::size_t i = 0; i < d2.size(); ++i) {
+    // The square root of a whole number below 2^24 rounds down to its integer root.
+    c[i] = d2[i] >= kSaturated ? kClearanceMax
+                               : static_cast<std::uint8_t>(std::sqrt(static_cast<double>(d2[i])));
+  }
   d2 = {};
-  world->clearance2 = Grid<std::uint16_t>(g, std::move(c2));
+  world->clearance = Grid<std::uint8_t>(g, std::move(c));
   world->truth = std::move(truth);
   return world;
 }
@@ -163,20 +167,21 @@ bool World::discSurelyClear(Vec2 center, double radius_m) const {
   // A point of the cell is within res / sqrt 2 of its centre, and an occupied cell's square
   // (or one beyond the border) within res / sqrt 2 of that cell's centre: with clearance -
   // sqrt 2 res >= radius, no such square comes nearer than the radius, and an overlap needs
-  // strictly nearer. The float clearance is trusted to 1 um.
-  // A saturated clearance is a lower bound: false then says nothing, as it may anyway.
-  return clearanceM(g.index(c)) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
+  // strictly nearer. The stored clearance is a lower bound (rounded down, saturated): false
+  // then says nothing, as it may anyway; 1e-6 m covers the rounding of the products.
+  return clearanceLowerBoundM(g.index(c)) - 1.4142135623730951 * g.resolution - 1e-6 >= radius_m;
 }
 
 float World::exactClearanceM(Cell cell) const {
   const GridGeometry& g = truth.geometry();
-  const std::uint16_t s = clearance2.at(cell);
-  if (s < kClearance2Max) return clearanceFromSquared(s);
-  // The nearest site: a cell just beyond the border, or an occupied cell within that.
+  // The nearest site: a cell just beyond the border, or an occupied cell within that and
+  // (below saturation) within the stored clearance plus one cell.
   const std::int64_t bx = std::min(cell.x + 1, g.width - cell.x);
   const std::int64_t by = std::min(cell.y + 1, g.height - cell.y);
   std::int64_t best = std::min(bx * bx, by * by);
-  const auto reach = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(best))));
+  const std::uint8_t k = clearance.at(cell);
+  auto reach = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(best))));
+  if (k < kClearanceMax) reach = std::min(reach, k + 1);
   for (int y = std::max(0, cell.y - reach); y <= std::min(g.height - 1, cell.y + reach); ++y) {
     for (int x = std::max(0, cell.x - reach); x <= std::min(g.width - 1, cell.x + reach); ++x) {
       if (truth.at({x, y}) != CellState::Occupied) continue;
@@ -212,7 +217,7 @@ std::shared_ptr<const ReachableObservable> World::cachedReachable(Cell start,
     }
   }
   auto r = std::make_shared<const ReachableObservable>(computeReachableObservable(
-      truth, start, cspace_radius_m, max_range_m, &clearance2, with_witness));
+      truth, start, cspace_radius_m, max_range_m, &clearance, with_witness));
   // A start off C-space gets its own entry (its component may be found from another start).
   if (slot)
     *slot = r;
@@ -264,32 +269,25 @@ void CellSet::Iterator::skip() {
 CellSet startCandidates(const World& world, double radius_m) {
   const GridGeometry& g = world.truth.geometry();
   const std::size_t n = world.truth.size();
-  // clearance > radius, as the float clearance says it: the clearance grows with the squared
-  // distance, so that is a squared distance of at least 'need'. Past saturation (robots
-  // over 255 cells wide) the exact clearances are computed again for this.
-  std::uint32_t lo = 0, hi = World::kClearance2Max + 1u;  // the first passing value in [lo, hi]
+  // clearance > radius, as the float clearance says it (exactClearanceM): the clearance
+  // grows with the squared distance, so that is a squared distance of at least 'need', and
+  // a cell passes when no site lies nearer (sitesWithin, exact at any radius).
+  std::uint64_t lo = 0;  // the first passing value in [lo, hi]
+  std::uint64_t hi = static_cast<std::uint64_t>(
+      std::ceil(std::pow(std::max(radius_m, 0.0) / g.resolution + 2.0, 2.0)));
   while (lo < hi) {
-    const std::uint32_t mid = (lo + hi) / 2;
-    if (world.clearanceFromSquared(mid) > radius_m)
+    const std::uint64_t mid = (lo + hi) / 2;
+    if (world.clearanceFromSquared(static_cast<double>(mid)) > radius_m)
       hi = mid;
     else
       lo = mid + 1;
   }
-  const std::uint32_t need = lo;
-  std::vector<float> exact;
-  if (need > World::kClearance2Max) {
-    squaredDistanceTransformInto(
-        g.width, g.height, [&](std::size_t i) { return world.truth[i] == CellState::Occupied; },
-        true, exact);
-  }
-  auto ok = [&](std::size_t i) {
-    return exact.empty() ? world.clearance2[i] >= need
-                         : world.clearanceFromSquared(exact[i]) > radius_m;
-  };
+  const auto need = static_cast<std::int64_t>(lo);
   // The largest 8-connected region of the cells that pass (the first largest by its first
   // cell), by union-find over runs of them.
-  std::vector<std::uint8_t> pass = largeVector<std::uint8_t>(n, 0);
-  for (std::size_t i = 0; i < n; ++i) pass[i] = ok(i) ? 1 : 0;
+  std::vector<std::uint8_t> pass =
+      stateSitesWithin(world.truth, CellState::Occupied, false, true, need);
+  for (std::size_t i = 0; i < n; ++i) pass[i] = pass[i] ? 0 : 1;
   const std::vector<MaskRun> runs = largestComponentRuns(g.width, g.height, pass, true);
   pass = {};
   CellSet out(n);

@@ -89,16 +89,20 @@ struct World {
   TruthMap truth;
   /// The map's own resolution, before map.resolution_m changed it. [Units: m]
   double native_resolution_m = 0.0;
-  /// Largest value of clearance2: squared distances from it up are stored as it.
-  static constexpr std::uint16_t kClearance2Max = 0xFFFF;
-  /// Squared distance from each cell centre to the nearest occupied cell centre (or a cell
-  /// just beyond the border), in cells^2, saturated at kClearance2Max (2 bytes a cell: the
-  /// robot's tests only need it near the robot's radius). [Units: cells^2]
-  Grid<std::uint16_t> clearance2;
-  /// The clearance of cell 'i' in metres, as a float: exact (the float every version of the
-  /// world stored) below saturation, a lower bound at it. [Units: m]
-  float clearanceM(std::size_t i) const { return clearanceFromSquared(clearance2[i]); }
-  /// The exact clearance of 'cell' (brute force past saturation: for diagnostics). [Units: m]
+  /// Largest value of clearance: distances from it up are stored as it.
+  static constexpr std::uint8_t kClearanceMax = 0xFF;
+  /// Distance from each cell centre to the nearest occupied cell centre (or a cell just
+  /// beyond the border) in whole cells, rounded down and saturated at kClearanceMax: a lower
+  /// bound within a cell, one byte a cell, for shortcuts whose "not sure" answer is checked
+  /// exactly (the contact test, lines of sight). Exact rules (start candidates, C-space)
+  /// threshold the distances themselves (sitesWithin). [Units: cells]
+  Grid<std::uint8_t> clearance;
+  /// A lower bound of the clearance of cell 'i', within a cell. [Units: m]
+  double clearanceLowerBoundM(std::size_t i) const {
+    return clearance[i] * truth.geometry().resolution;
+  }
+  /// The exact clearance of 'cell', as a float (brute force around it: for diagnostics and
+  /// tests). [Units: m]
   float exactClearanceM(Cell cell) const;
   /// The float clearance of a squared distance of 'd2' cells^2 on this grid. [Units: m]
   float clearanceFromSquared(double d2) const {

@@ -112,7 +112,7 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
   exsim_test::occupyRandomBoxes(t, rng, 12, 4);
   const auto w = World::prepare("t", "test", t);
   for (const Cell s : {Cell{32, 24}, Cell{2, 2}, Cell{60, 40}}) {
-    const auto a = computeReachableObservable(t, s, 0.3, 30.0, &w->clearance2);
+    const auto a = computeReachableObservable(t, s, 0.3, 30.0, &w->clearance);
     const auto b = computeReachableObservable(t, s, 0.3, 30.0);
     EXPECT_EQ(a.reachable, b.reachable);
     EXPECT_EQ(a.observable, b.observable);
@@ -127,7 +127,7 @@ TEST(Reachable, ClearanceShortcutGivesTheSameComponent) {
     ASSERT_FALSE(starts.empty());
     const Cell s = f.geometry().cellAt(starts[starts.size() / 3]);
     const double range = trial == 0 ? 1.0 : 30.0;
-    const auto a = computeReachableObservable(f, s, 0.3, range, &fw->clearance2);
+    const auto a = computeReachableObservable(f, s, 0.3, range, &fw->clearance);
     const auto b = computeReachableObservable(f, s, 0.3, range);
     EXPECT_EQ(a.reachable, b.reachable) << trial;
     EXPECT_EQ(a.observable, b.observable) << trial;
@@ -159,7 +159,7 @@ TEST(Reachable, WitnessesAreLeftOutOnlyWhenNotAskedFor) {
   EXPECT_EQ(a->reachable, b->reachable);
   EXPECT_EQ(a->observable, b->observable);
   EXPECT_EQ(w->cachedReachable({60, 25}, 0.4, 30.0).get(), b.get());  // replaced the entry
-  const auto full = computeReachableObservable(w->truth, {20, 25}, 0.4, 30.0, &w->clearance2);
+  const auto full = computeReachableObservable(w->truth, {20, 25}, 0.4, 30.0, &w->clearance);
   EXPECT_EQ(full.witness, b->witness);
 }
 

@@ -96,19 +96,65 @@ TEST(World, ComponentsMatchACellByCellFlood) {
 TEST(World, ClearanceIsDistanceToNearestOccupiedCentre) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(21, 11, 0.05));
   const GridGeometry& g = w->truth.geometry();
-  EXPECT_NEAR(w->clearanceM(g.index({10, 5})), 5 * 0.05, 1e-6);
-  EXPECT_NEAR(w->clearanceM(g.index({1, 1})), 0.05, 1e-6);
-  EXPECT_EQ(w->clearanceM(g.index({0, 0})), 0.0f);
-  EXPECT_EQ(w->clearance2.at({10, 5}), 25);
+  EXPECT_NEAR(w->exactClearanceM({10, 5}), 5 * 0.05, 1e-6);
+  EXPECT_NEAR(w->exactClearanceM({1, 1}), 0.05, 1e-6);
+  EXPECT_EQ(w->exactClearanceM({0, 0}), 0.0f);
+  EXPECT_EQ(w->clearance.at({10, 5}), 5);
+  EXPECT_NEAR(w->clearanceLowerBoundM(g.index({10, 5})), 5 * 0.05, 1e-12);
+}
+
+TEST(World, StoredClearanceIsTheExactOneRoundedDown) {
+  // Against a brute-force nearest site (occupied centres and the cells just beyond the
+  // border) on random rooms; and the start candidates against the exact clearance.
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 6; ++round) {
+    TruthMap t = exsim_test::walledRoom(60 + 7 * round, 45, 0.05);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (rng() % (20 + 30 * round) == 0) t[i] = CellState::Occupied;
+    auto w = World::prepare("t", "test", t);
+    const GridGeometry& g = w->truth.geometry();
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        std::int64_t best = std::min<std::int64_t>(
+            {std::int64_t{x + 1} * (x + 1), std::int64_t{g.width - x} * (g.width - x),
+             std::int64_t{y + 1} * (y + 1), std::int64_t{g.height - y} * (g.height - y)});
+        for (int yy = 0; yy < g.height; ++yy)
+          for (int xx = 0; xx < g.width; ++xx)
+            if (t.at({xx, yy}) == CellState::Occupied)
+              best = std::min<std::int64_t>(
+                  best, std::int64_t{xx - x} * (xx - x) + std::int64_t{yy - y} * (yy - y));
+        const auto k = static_cast<int>(std::floor(std::sqrt(static_cast<double>(best))));
+        ASSERT_EQ(int{w->clearance.at({x, y})}, std::min(k, 255)) << x << "," << y;
+        ASSERT_FLOAT_EQ(w->exactClearanceM({x, y}),
+                        static_cast<float>(std::sqrt(static_cast<float>(best)) * 0.05))
+            << x << "," << y;
+      }
+    }
+    for (const double r : {0.06, 0.1, 0.15, 0.38}) {
+      const CellSet cand = startCandidates(*w, r);
+      for (const auto c : cand) ASSERT_GT(w->exactClearanceM(g.cellAt(c)), r);
+      // Closed under 8-neighbours that pass: a whole component of the passing cells.
+      for (const auto c : cand) {
+        const Cell p = g.cellAt(c);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Cell n{p.x + dx, p.y + dy};
+            if (!g.contains(n) || w->exactClearanceM(n) <= r) continue;
+            ASSERT_TRUE(cand.contains(g.index(n))) << n.x << "," << n.y << " r " << r;
+          }
+      }
+    }
+  }
 }
 
 TEST(World, SaturatedClearanceIsALowerBoundAndExactOnDemand) {
   // An open 700 x 700 room at 1 cm: its middle is 349 cells from the walls.
   auto open = World::prepare("t", "test", exsim_test::walledRoom(700, 700, 0.01));
   const Cell mid{350, 350};
-  EXPECT_EQ(open->clearance2.at(mid), World::kClearance2Max);
+  EXPECT_EQ(open->clearance.at(mid), World::kClearanceMax);
   EXPECT_NEAR(open->exactClearanceM(mid), 349 * 0.01, 1e-6);
-  EXPECT_LE(open->clearanceM(open->truth.geometry().index(mid)), open->exactClearanceM(mid));
+  EXPECT_LE(open->clearanceLowerBoundM(open->truth.geometry().index(mid)),
+            open->exactClearanceM(mid));
   EXPECT_NEAR(open->exactClearanceM({5, 350}), 5 * 0.01, 1e-6);
   // Start candidates past saturation (a 3 m robot) are exact all the same.
   const auto cand = startCandidates(*open, 3.0);
@@ -149,7 +195,7 @@ TEST(StartPoses, SameSeedSameStartDifferentSeedsDiffer) {
   auto w = World::prepare("t", "test", exsim_test::walledRoom(200, 120, 0.05));
   const auto cand = startCandidates(*w, 0.38);
   ASSERT_FALSE(cand.empty());
-  for (const auto c : cand) EXPECT_GT(w->clearanceM(c), 0.38f);
+  for (const auto c : cand) EXPECT_GT(w->exactClearanceM(w->truth.geometry().cellAt(c)), 0.38f);
   const Pose2 a = drawStart(*w, cand, 42), b = drawStart(*w, cand, 42), c = drawStart(*w, cand, 43);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
