@@ -139,10 +139,10 @@ class TriedMemo {
 struct Carried {
   int x, y;
   std::uint32_t index, source;
-  // The source's coordinates and squared clearance (0 without clearances), carried along
-  // so that no entry looks them up again.
+  // The source's coordinates and clearance (0 without clearances), carried along so that no
+  // entry looks them up again.
   int sx, sy;
-  std::uint32_t source_c2;
+  std::uint32_t source_clearance;
 };
 
 // One bit per cell.
@@ -194,22 +194,19 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
   const int w = g.width, h = g.height;
   // lineOfSight(from, to), first by the clearances when given: every cell of the Bresenham
   // line has its centre within half a cell of the segment, so within |to - from| + 1/2 of
-  // either end; when no occupied centre is that close to one end (a saturated clearance
-  // is a lower bound), the line is clear.
-  // The squared clearance of a cell, from below (0 without clearances).
-  auto c2 = [&](std::size_t i) -> std::uint32_t {
-    const std::uint32_t c = clearance ? (*clearance)[i] : 0u;
-    return c * c;
+  // either end; when no occupied centre is that close to one end, the line is clear. The
+  // stored clearance k (whole cells) is a lower bound, and k > |to - from| + 1 is
+  // (k - 1)^2 > |to - from|^2 in integers.
+  auto clearanceOf = [&](std::size_t i) -> std::uint32_t {
+    return clearance ? (*clearance)[i] : 0u;
   };
-  auto visible = [&](Cell from, std::uint32_t from_c2, Cell to, std::size_t to_i) {
-    const double dx = to.x - from.x, dy = to.y - from.y;
-    const double dd = dx * dx + dy * dy;
-    if (dd > range * range) return false;
-    if (clearance) {
-      const double reach = std::sqrt(dd) + 1.0;
-      const double reach2 = reach * reach;
-      if (from_c2 > reach2 || c2(to_i) > reach2) return true;
-    }
+  const double range2 = range * range;
+  auto visible = [&](Cell from, std::uint32_t from_clearance, Cell to, std::size_t to_i) {
+    const std::int64_t dx = to.x - from.x, dy = to.y - from.y;
+    const std::int64_t dd = dx * dx + dy * dy;
+    if (static_cast<double>(dd) > range2) return false;
+    const std::int64_t k = std::max(from_clearance, clearanceOf(to_i));
+    if (k > 1 && (k - 1) * (k - 1) > dd) return true;
     return lineOfSight(truth, from, to, range);
   };
   // The cells accepted outside R, each with its witness, first in first out; a deque frees
@@ -245,8 +242,8 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         for (int xx = x0; xx <= x1 && !edge; ++xx)
           edge = !row[xx] || (up && !up[xx]) || (down && !down[xx]);
         if (edge)
-          layer.push_back(
-              {x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i), x, y, c2(i)});
+          layer.push_back({x, y, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i), x, y,
+                           clearanceOf(i)});
       }
     }
     // The band outside R is about the C-space radius deep; deeper cells (behind openings) are
@@ -263,8 +260,8 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
             if (visited.get(j) || truth[j] != CellState::Free) continue;
             visited.set(j);
             next.push_back(
-                {nx, ny, static_cast<std::uint32_t>(j), c.source, c.sx, c.sy, c.source_c2});
-            if (visible({c.sx, c.sy}, c.source_c2, {nx, ny}, j)) accept(j, c.source);
+                {nx, ny, static_cast<std::uint32_t>(j), c.source, c.sx, c.sy, c.source_clearance});
+            if (visible({c.sx, c.sy}, c.source_clearance, {nx, ny}, j)) accept(j, c.source);
           }
         }
       }
@@ -304,7 +301,8 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
                      }
                      return true;
                    });
-      if (found != ReachableObservable::kNone && visible(g.cellAt(found), c2(found), n, g.index(n)))
+      if (found != ReachableObservable::kNone &&
+          visible(g.cellAt(found), clearanceOf(found), n, g.index(n)))
         return found;
     }
     return ReachableObservable::kNone;
@@ -315,7 +313,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     const std::uint32_t wit = c.witness;
     const Cell cc = g.cellAt(c.index);
     const Cell wc = g.cellAt(wit);
-    const std::uint32_t wit_c2 = c2(wit);
+    const std::uint32_t wit_clearance = clearanceOf(wit);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
@@ -324,7 +322,7 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         const std::size_t j = g.index(n);
         if (obs[j] || truth[j] != CellState::Free) continue;
         if (!tried.testAndSet(static_cast<std::uint32_t>(j), wit)) {
-          if (visible(wc, wit_c2, n, j)) {
+          if (visible(wc, wit_clearance, n, j)) {
             accept(j, wit);
             continue;
           }
