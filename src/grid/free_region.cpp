@@ -220,53 +220,53 @@ std::vector<std::int32_t> squaredDistanceToSites(int width, int height,
 namespace {
 
 // sitesWithin for sites 'is_site(i)', with the capped vertical distances stored as T (one
-// byte a cell for the usual radii: the array is the pass's memory traffic).
+// byte a cell for the usual radii: the array is the pass's memory traffic). The loops are
+// written for the vectoriser: 32-bit arithmetic, no branch on the data.
 template <typename T, typename IsSite>
 std::vector<std::uint8_t> sitesWithinAs(int width, int height, IsSite is_site, bool outside_is_site,
                                         std::int64_t cap, const std::vector<std::int64_t>& half) {
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const std::size_t w = static_cast<std::size_t>(width);
   // Pass 1, per column: the vertical distance to the nearest site, capped (rows in order).
-  const auto capped = static_cast<std::int64_t>(cap);
+  const auto capped = static_cast<std::uint32_t>(cap);
+  const std::uint32_t edge = outside_is_site ? 1u : capped;  // from the row beyond the grid
   std::vector<T> g = largeVector<T>(n, static_cast<T>(capped));
   for (int y = 0; y < height; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = row + x;
-      std::int64_t d;
-      if (is_site(i))
-        d = 0;
-      else if (y > 0)
-        d = static_cast<std::int64_t>(g[i - width]) + 1;
-      else
-        d = outside_is_site ? 1 : capped;
-      g[i] = static_cast<T>(std::min(d, capped));
+    T* row = g.data() + static_cast<std::size_t>(y) * w;
+    const T* up = y > 0 ? row - w : nullptr;
+    const std::size_t base = static_cast<std::size_t>(y) * w;
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::uint32_t from = up ? std::min<std::uint32_t>(up[x] + 1u, capped) : edge;
+      row[x] = static_cast<T>(is_site(base + x) ? 0u : from);
     }
   }
   for (int y = height - 1; y >= 0; --y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = row + x;
-      const std::int64_t below = y + 1 < height ? static_cast<std::int64_t>(g[i + width]) + 1
-                                                : (outside_is_site ? 1 : capped);
-      g[i] = static_cast<T>(std::min({static_cast<std::int64_t>(g[i]), below, capped}));
+    T* row = g.data() + static_cast<std::size_t>(y) * w;
+    const T* down = y + 1 < height ? row + w : nullptr;
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::uint32_t from = down ? std::min<std::uint32_t>(down[x] + 1u, capped) : edge;
+      row[x] = static_cast<T>(std::min<std::uint32_t>(row[x], from));
     }
   }
   // Pass 2, per row: cell x is near if some column x' blocks it, x' - half <= x <= x' + half:
   // the largest right end of the columns up to x, and the smallest left end from x on. The
-  // outside columns -1 and width are sites at distance 0 when asked. The result reuses the
+  // outside columns -1 and width are sites at distance 0 when asked. A column that blocks
+  // nothing gets a half-width so negative that it never sets an end. The result reuses the
   // distances' rows when T is a byte (each row is read before it is written).
+  constexpr std::int32_t kNoBlock = -(std::int32_t{1} << 30);
+  std::vector<std::int32_t> half32(half.size());
+  for (std::size_t k = 0; k < half.size(); ++k)
+    half32[k] = half[k] >= 0 ? static_cast<std::int32_t>(half[k]) : kNoBlock;
   std::vector<std::uint8_t> near;
   if constexpr (!std::is_same_v<T, std::uint8_t>) near = largeVector<std::uint8_t>(n, 0);
-  const std::int64_t h0 = outside_is_site ? half[0] : -1;
-  std::vector<std::int64_t> left_end(static_cast<std::size_t>(width) + 1);
+  const std::int32_t h0 = outside_is_site ? half32[0] : kNoBlock;
+  std::vector<std::int32_t> left_end(w + 1);
   for (int y = 0; y < height; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
+    const std::size_t row = static_cast<std::size_t>(y) * w;
     const T* gr = g.data() + row;
-    const std::int64_t none = std::numeric_limits<std::int64_t>::max() / 2;
-    std::int64_t lo = h0 >= 0 ? static_cast<std::int64_t>(width) - h0 : none;
+    std::int32_t lo = width - h0;
     for (int x = width - 1; x >= 0; --x) {
-      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
-      if (hw >= 0) lo = std::min(lo, static_cast<std::int64_t>(x) - hw);
+      lo = std::min(lo, x - half32[gr[x]]);
       left_end[static_cast<std::size_t>(x)] = lo;
     }
     std::uint8_t* out;
@@ -274,10 +274,9 @@ std::vector<std::uint8_t> sitesWithinAs(int width, int height, IsSite is_site, b
       out = g.data() + row;
     else
       out = near.data() + row;
-    std::int64_t hi = h0 >= 0 ? -1 + h0 : -none;
+    std::int32_t hi = -1 + h0;
     for (int x = 0; x < width; ++x) {
-      const std::int64_t hw = half[static_cast<std::size_t>(gr[x])];
-      if (hw >= 0) hi = std::max(hi, static_cast<std::int64_t>(x) + hw);
+      hi = std::max(hi, x + half32[gr[x]]);
       out[x] = hi >= x || left_end[static_cast<std::size_t>(x)] <= x;
     }
   }

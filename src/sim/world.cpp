@@ -123,12 +123,19 @@ std::shared_ptr<const World> World::prepare(std::string name, std::string source
   std::vector<float> d2;
   squaredDistanceTransformInto(
       g.width, g.height, [&](std::size_t i) { return truth[i] == CellState::Occupied; }, true, d2);
-  constexpr float kSaturated = static_cast<float>(kClearanceMax) * kClearanceMax;
+  // Whole-cell roots of the squared distances below saturation, from a table (no square
+  // root per cell): root[n] = floor(sqrt(n)).
+  constexpr std::uint32_t kSaturated = std::uint32_t{kClearanceMax} * kClearanceMax;
+  std::vector<std::uint8_t> root(kSaturated);
+  for (std::uint32_t k = 0, n = 0; n < kSaturated; ++n) {
+    if ((k + 1) * (k + 1) <= n) ++k;
+    root[n] = static_cast<std::uint8_t>(k);
+  }
   std::vector<std::uint8_t> c = largeVector<std::uint8_t>(d2.size());
   for (std::size_t i = 0; i < d2.size(); ++i) {
-    // The square root of a whole number below 2^24 rounds down to its integer root.
-    c[i] = d2[i] >= kSaturated ? kClearanceMax
-                               : static_cast<std::uint8_t>(std::sqrt(static_cast<double>(d2[i])));
+    // The squared distances are whole numbers, exact in the float.
+    c[i] = d2[i] >= static_cast<float>(kSaturated) ? kClearanceMax
+                                                   : root[static_cast<std::uint32_t>(d2[i])];
   }
   d2 = {};
   world->clearance = Grid<std::uint8_t>(g, std::move(c));
