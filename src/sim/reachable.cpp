@@ -215,10 +215,38 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
     std::uint32_t index, witness;
   };
   std::deque<Accepted> queue;
+  // Step 1 accepts cells a layer at a time into 'layer_accepted'; step 2 straight into the
+  // queue.
+  std::vector<Accepted> layer_accepted, last_layer_accepted;
+  bool in_step_1 = true;
   auto accept = [&](std::size_t j, std::uint32_t wit) {
     obs[j] = 1;
     if (keep_witness) r.witness[j] = wit;
-    queue.push_back({static_cast<std::uint32_t>(j), wit});
+    const Accepted entry{static_cast<std::uint32_t>(j), wit};
+    if (in_step_1)
+      layer_accepted.push_back(entry);
+    else
+      queue.push_back(entry);
+  };
+  // Step 2 does nothing for a cell whose 8-neighbours are all observable or not free, and
+  // observable cells only ever grow: such cells need not wait in the queue. Most of the band
+  // is such once the next layer is done, so step 1 queues only the rest, in the order
+  // accepted (the queue held one entry per accepted cell: 8 bytes each, most of the
+  // computation's memory).
+  auto queueUnfinished = [&](const std::vector<Accepted>& cells) {
+    for (const Accepted& a : cells) {
+      const Cell c = g.cellAt(a.index);
+      bool open = false;
+      for (int dy = -1; dy <= 1 && !open; ++dy) {
+        for (int dx = -1; dx <= 1 && !open; ++dx) {
+          const Cell n{c.x + dx, c.y + dy};
+          if (!g.contains(n)) continue;
+          const std::size_t j = g.index(n);
+          open = !obs[j] && truth[j] == CellState::Free;
+        }
+      }
+      if (open) queue.push_back(a);
+    }
   };
   // 1. Every free cell outside R is tried from a near cell of R: the one a breadth-first
   //    growth from R (8-connected, over free cells) carries to it. Along a wall that is about
@@ -266,7 +294,16 @@ ReachableObservable computeReachableObservable(const TruthMap& truth, Cell start
         }
       }
       layer.swap(next);
+      // The layer before this one has all its neighbours visited now.
+      queueUnfinished(last_layer_accepted);
+      last_layer_accepted.swap(layer_accepted);
+      layer_accepted.clear();
     }
+    queueUnfinished(last_layer_accepted);
+    queueUnfinished(layer_accepted);
+    last_layer_accepted = {};
+    layer_accepted = {};
+    in_step_1 = false;
   }
   // 2. The rest (corners, cells behind openings) is grown from seen neighbours: a cell n next
   //    to a cell c seen from w is tried from w (once per distinct w), then from the first cell
