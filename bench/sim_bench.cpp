@@ -6,11 +6,16 @@
 // beam, map update, guard, control). 'simple' is the small-map baseline of the same run.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "experiment/single_run.h"
+#include "mapping/knowledge_map.h"
+#include "sensor/beam_walk.h"
+#include "sensor/scanner.h"
 #include "sim/simulation.h"
 
 namespace exsim {
@@ -71,6 +76,91 @@ BENCHMARK_CAPTURE(BM_Explore, office_cluttered_random_frontier, "office-cluttere
                   "random-frontier")
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
+
+// Beam marking on the beams of a whole exploration, against the bare Bresenham writer on the
+// same beams: issue 19's beam target on a run's beams. BM_MarkBeams_* (mapping_bench.cpp) fire
+// from fixed poses in a hall, where beams at new angles find a few new cells each; a run's
+// beams enter unknown space as the robot drives, and a prefetch tuned to the first did not
+// serve the second. The beams: office-cluttered (1 cm), ssrg from seed 1's start, one a tick
+// from each recorded pose (tick k fires beam k, as the simulation's scanner does), replayed
+// into a fresh map; the map's construction is not timed.
+struct RunBeams {
+  std::shared_ptr<const World> world;
+  std::vector<Vec2> origin;
+  std::vector<double> angle;
+};
+
+const RunBeams& runBeams() {
+  static const RunBeams beams = [] {
+    RunBeams b;
+    const SimConfig config;
+    b.world = world("office-cluttered", config);
+    const RunResult r = runExploration(b.world, config, "ssrg", startForSeed(*b.world, config, 1));
+    const RotatingScanner scanner(config.scanner);
+    for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+      const Pose2& p = r.trajectory[k].pose;
+      b.origin.push_back({p.x, p.y});
+      b.angle.push_back(p.theta + scanner.beamAngle(static_cast<std::int64_t>(k)));
+    }
+    return b;
+  }();
+  return beams;
+}
+
+void BM_MarkBeams_RunReplay(benchmark::State& state) {
+  const RunBeams& b = runBeams();
+  const SimConfig config;
+  const MappingConfig mapping = config.mapping(b.world->truth.geometry().resolution);
+  std::size_t visited = 0, changed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto map = std::make_unique<KnowledgeMap>(b.world->truth.geometry(), mapping);
+    state.ResumeTiming();
+    for (std::size_t k = 0; k < b.origin.size(); ++k) {
+      const BeamResult r = map->scanBeam(b.world->truth, b.origin[k], b.angle[k], config.scanner);
+      visited += r.visited;
+      changed += r.changed;
+    }
+    state.PauseTiming();
+    map.reset();
+    state.ResumeTiming();
+  }
+  state.counters["beams"] = static_cast<double>(b.origin.size());
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+  state.counters["changed_share"] =
+      visited > 0 ? static_cast<double>(changed) / static_cast<double>(visited) : 0.0;
+}
+BENCHMARK(BM_MarkBeams_RunReplay)->Unit(benchmark::kMillisecond);
+
+void BM_BareBresenham_RunReplay(benchmark::State& state) {
+  const RunBeams& b = runBeams();
+  const SimConfig config;
+  const TruthMap& t = b.world->truth;
+  const GridGeometry& g = t.geometry();
+  const CellState* truth = t.data().data();
+  std::size_t visited = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<std::uint8_t> bytes(t.size(), 0);
+    state.ResumeTiming();
+    std::uint8_t* out = bytes.data();
+    for (std::size_t k = 0; k < b.origin.size(); ++k) {
+      const Cell a = g.toCell(b.origin[k]);
+      const Cell e = beamEndCell(g, b.origin[k], b.angle[k], config.scanner.max_range_m);
+      const WalkResult r = walkGridLine(g, a, e, [&](std::size_t i, int, int, int) {
+        const bool occ = truth[i] == CellState::Occupied;
+        out[i] = occ ? 2 : 1;
+        return !occ;
+      });
+      visited += static_cast<std::size_t>(r.steps);
+    }
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(visited), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareBresenham_RunReplay)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace exsim
