@@ -340,10 +340,8 @@ std::int64_t robotFitThresholdCells2(double radius_m, double resolution_m) {
 
 std::vector<std::uint8_t> robotFitMask(const TruthMap& map, double radius_m) {
   const std::int64_t r2 = robotFitThresholdCells2(radius_m, map.geometry().resolution);
-  // The sites are the cells that are not free: no array of them is needed.
-  std::vector<std::uint8_t> fit = sitesWithinOf(
-      map.width(), map.height(), [&](std::size_t i) { return map[i] != CellState::Free; }, true,
-      r2);
+  // The sites are the cells that are not free.
+  std::vector<std::uint8_t> fit = stateSitesWithin(map, CellState::Free, true, true, r2);
   for (std::size_t i = 0; i < map.size(); ++i) fit[i] = map[i] == CellState::Free && !fit[i];
   return fit;
 }

@@ -164,12 +164,7 @@ std::uint8_t KnowledgeMap::recomputePassage(std::size_t index) const {
   // The rule-failed bit is a cache of isValidFrontier, kept as is.
   // Frontier membership from the states, not from the passage byte's own bit.
   const Cell c = geometry_.cellAt(index);
-  const std::size_t w = static_cast<std::size_t>(geometry_.width);
-  const auto isFree = [&](std::size_t j) { return states_[j] == CellState::Free; };
-  const bool frontier =
-      states_[index] == CellState::Unknown &&
-      ((c.x > 0 && isFree(index - 1)) || (c.x + 1 < geometry_.width && isFree(index + 1)) ||
-       (c.y > 0 && isFree(index - w)) || (c.y + 1 < geometry_.height && isFree(index + w)));
+  const bool frontier = recomputeFrontier(c.x, c.y);
   std::uint8_t p = static_cast<std::uint8_t>((frontier ? PassageMap::kFrontier : 0) |
                                              (passage_[index] & PassageMap::kRuleFailed));
   if (recomputeTraversable(index))
@@ -815,17 +810,19 @@ std::vector<std::uint32_t> KnowledgeMap::frontierCells() const {
 std::vector<std::uint32_t> KnowledgeMap::recomputeFrontiers() const {
   std::vector<std::uint32_t> out;
   const int w = geometry_.width, h = geometry_.height;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (states_.at({x, y}) != CellState::Unknown) continue;
-      const bool f = (x > 0 && states_.at({x - 1, y}) == CellState::Free) ||
-                     (x + 1 < w && states_.at({x + 1, y}) == CellState::Free) ||
-                     (y > 0 && states_.at({x, y - 1}) == CellState::Free) ||
-                     (y + 1 < h && states_.at({x, y + 1}) == CellState::Free);
-      if (f) out.push_back(static_cast<std::uint32_t>(geometry_.index({x, y})));
-    }
-  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (recomputeFrontier(x, y))
+        out.push_back(static_cast<std::uint32_t>(geometry_.index({x, y})));
   return out;
+}
+
+bool KnowledgeMap::recomputeFrontier(int x, int y) const {
+  const int w = geometry_.width, h = geometry_.height;
+  auto isFree = [&](int xx, int yy) { return states_.at({xx, yy}) == CellState::Free; };
+  return states_.at({x, y}) == CellState::Unknown &&
+         ((x > 0 && isFree(x - 1, y)) || (x + 1 < w && isFree(x + 1, y)) ||
+          (y > 0 && isFree(x, y - 1)) || (y + 1 < h && isFree(x, y + 1)));
 }
 
 bool KnowledgeMap::recomputeTraversable(std::size_t index) const {

@@ -171,7 +171,8 @@ class KnowledgeMap {
   bool isValidFrontier(std::size_t index) const;
   /// True if some frontier cell is valid. '*hint' (if given) is tried first and receives the
   /// valid cell found, so repeated calls are O(1) while that cell stays valid; failures are
-  /// cached as in isValidFrontier, so a full pass costs one rule test per new frontier cell.
+  /// cached as in isValidFrontier (a rejected cell leaves the candidate list), so a full pass
+  /// costs one rule test per candidate not yet asked about.
   bool anyValidFrontier(std::uint32_t* hint = nullptr) const;
   /// PassageMap::candidatesInBlock counted from scratch (for tests).
   int recountCandidatesInBlock(int bx, int by) const;
@@ -213,6 +214,9 @@ class KnowledgeMap {
 
   /// The frontier cells computed from scratch, ascending (for tests and validation builds).
   std::vector<std::uint32_t> recomputeFrontiers() const;
+  /// Whether cell (x, y) is a frontier cell, from the states alone (unknown, with a free
+  /// 4-neighbour).
+  bool recomputeFrontier(int x, int y) const;
   /// isTraversable computed from scratch over the robot disc.
   bool recomputeTraversable(std::size_t index) const;
   /// Unknown cells of block (bx, by), counted from scratch.
