@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
+#include "bare_beam.h"
 #include "mapping/knowledge_map.h"
-#include "sensor/beam_walk.h"
 #include "sensor/scanner.h"
 
 namespace exsim {
@@ -79,20 +79,9 @@ std::pair<std::size_t, std::size_t> revolution(KnowledgeMap& map, Vec2 p,
 
 // The baseline: the same Bresenham lines, reading the truth and writing one byte per cell.
 std::size_t bareRevolution(std::vector<std::uint8_t>& bytes, Vec2 p, const RotatingScanner& s) {
-  const TruthMap& t = hall();
-  const GridGeometry& g = t.geometry();
-  const CellState* truth = t.data().data();
-  std::uint8_t* out = bytes.data();
   std::size_t visited = 0;
-  for (int k = 0; k < s.beamsPerRevolution(); ++k) {
-    const Cell b = beamEndCell(g, p, s.beamAngle(k), s.config().max_range_m);
-    const WalkResult r = walkGridLine(g, g.toCell(p), b, [&](std::size_t i, int, int, int) {
-      const bool occ = truth[i] == CellState::Occupied;
-      out[i] = occ ? 2 : 1;
-      return !occ;
-    });
-    visited += static_cast<std::size_t>(r.steps);
-  }
+  for (int k = 0; k < s.beamsPerRevolution(); ++k)
+    visited += bareBeam(hall(), bytes, p, s.beamAngle(k), s.config().max_range_m);
   return visited;
 }
 
@@ -130,20 +119,9 @@ std::pair<std::size_t, std::size_t> revolutionAt(KnowledgeMap& map, Vec2 p,
 
 std::size_t bareRevolutionAt(std::vector<std::uint8_t>& bytes, Vec2 p, const RotatingScanner& s,
                              double phase) {
-  const TruthMap& t = hall();
-  const GridGeometry& g = t.geometry();
-  const CellState* truth = t.data().data();
-  std::uint8_t* out = bytes.data();
   std::size_t visited = 0;
-  for (int k = 0; k < s.beamsPerRevolution(); ++k) {
-    const Cell b = beamEndCell(g, p, phase + s.beamAngle(k), s.config().max_range_m);
-    const WalkResult r = walkGridLine(g, g.toCell(p), b, [&](std::size_t i, int, int, int) {
-      const bool occ = truth[i] == CellState::Occupied;
-      out[i] = occ ? 2 : 1;
-      return !occ;
-    });
-    visited += static_cast<std::size_t>(r.steps);
-  }
+  for (int k = 0; k < s.beamsPerRevolution(); ++k)
+    visited += bareBeam(hall(), bytes, p, phase + s.beamAngle(k), s.config().max_range_m);
   return visited;
 }
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "bare_beam.h"
 #include "experiment/single_run.h"
 #include "mapping/knowledge_map.h"
-#include "sensor/beam_walk.h"
 #include "sensor/scanner.h"
 #include "sim/simulation.h"
 
@@ -136,25 +136,14 @@ BENCHMARK(BM_MarkBeams_RunReplay)->Unit(benchmark::kMillisecond);
 void BM_BareBresenham_RunReplay(benchmark::State& state) {
   const RunBeams& b = runBeams();
   const SimConfig config;
-  const TruthMap& t = b.world->truth;
-  const GridGeometry& g = t.geometry();
-  const CellState* truth = t.data().data();
   std::size_t visited = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    std::vector<std::uint8_t> bytes(t.size(), 0);
+    std::vector<std::uint8_t> bytes(b.world->truth.size(), 0);
     state.ResumeTiming();
-    std::uint8_t* out = bytes.data();
-    for (std::size_t k = 0; k < b.origin.size(); ++k) {
-      const Cell a = g.toCell(b.origin[k]);
-      const Cell e = beamEndCell(g, b.origin[k], b.angle[k], config.scanner.max_range_m);
-      const WalkResult r = walkGridLine(g, a, e, [&](std::size_t i, int, int, int) {
-        const bool occ = truth[i] == CellState::Occupied;
-        out[i] = occ ? 2 : 1;
-        return !occ;
-      });
-      visited += static_cast<std::size_t>(r.steps);
-    }
+    for (std::size_t k = 0; k < b.origin.size(); ++k)
+      visited +=
+          bareBeam(b.world->truth, bytes, b.origin[k], b.angle[k], config.scanner.max_range_m);
     benchmark::DoNotOptimize(bytes.data());
   }
   state.counters["cells"] =
